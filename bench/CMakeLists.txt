@@ -1,0 +1,8 @@
+# Benchmarks: one executable per measured concern, bench_<concern>.c.
+file(GLOB DACVOX_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.c")
+foreach(src ${DACVOX_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE dacvox_internal)
+  target_compile_definitions(${name} PRIVATE DACVOX_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
+endforeach()

@@ -1,0 +1,172 @@
+/*
+ * MagicaVoxel .vox reading and writing (versions 150 and 200).
+ *
+ * Reading gives a dacvox_scene: the models as stored, the scene graph flattened into
+ * instances (composed rotation + translation, hidden flag), layers, palette, materials, and
+ * the flattened voxel stream in world cells:
+ *     world = floor(R * (p + 0.5 - floor(size / 2)) + t)        (exact integer arithmetic)
+ * Hidden instances are excluded from the voxel stream unless include_hidden is set.
+ * Where instances overlap, MagicaVoxel's precedence applies (version >= 200: the first
+ * instance in scene order wins; older files: the last).
+ *
+ * Every input is untrusted: truncation, lying sizes, overflowing SIZE products, voxels outside
+ * their model, cycles or dangling ids in the scene graph give an error status and a message
+ * (dacvox_error) - never a crash, an over-read or an unbounded allocation.
+ */
+#ifndef DACVOX_VOX_H
+#define DACVOX_VOX_H
+
+#include "dacvox/dacvox.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DACVOX_FRAME_STATIC (-1)
+
+typedef struct dacvox_vox_options {
+    size_t struct_size;                 /* sizeof(dacvox_vox_options) */
+    const dacvox_allocator *allocator;  /* NULL: malloc/free; kept by the scene for destroy */
+    int include_hidden;                 /* nonzero: hidden instances go into the voxel stream */
+    /* DACVOX_FRAME_STATIC (default): the first keyframe listed in each nTRN and the first
+     * model listed in each nSHP. Frame N >= 0: in each nTRN/nSHP the entry with the largest
+     * _f <= N (an entry without _f is frame 0; if none qualifies, the first listed); in a
+     * file with several models and no scene graph, model N modulo the model count. */
+    int32_t frame;
+    int flatten;                        /* nonzero (default): compute voxels[] and the bbox */
+    /* Resource limits (0 = no limit is never allowed; defaults in dacvox_vox_options_defaults) */
+    uint64_t max_file_bytes;            /* default 1 GiB */
+    uint64_t max_voxels;                /* total XYZI voxels over all models, default 1<<28 */
+    uint32_t max_model_side;            /* default 2048 (MagicaVoxel writes at most 256) */
+    uint32_t max_nodes;                 /* scene-graph nodes, default 1<<20 */
+    uint32_t max_depth;                 /* scene-graph depth, default 4096 */
+} dacvox_vox_options;
+
+DACVOX_API void dacvox_vox_options_defaults(dacvox_vox_options *options);
+
+typedef struct dacvox_model {
+    uint32_t size[3];        /* SIZE x, y, z */
+    uint32_t num_voxels;
+    const uint8_t *xyzi;     /* num_voxels * 4 bytes: x, y, z, colour index, as in XYZI */
+} dacvox_model;
+
+typedef struct dacvox_instance {
+    uint32_t model;          /* index into scene->models */
+    uint32_t node_id;        /* id of the nSHP node, or UINT32_MAX without a scene graph */
+    int32_t layer;           /* layer id of the nearest nTRN, or -1 */
+    uint8_t rotation;        /* composed rotation, MagicaVoxel _r byte encoding */
+    int8_t matrix[9];        /* the same rotation, row-major 3x3 of -1/0/1 */
+    int32_t translation[3];  /* composed translation, world cells */
+    int hidden;              /* hidden by its nTRN, its layer or an enclosing group */
+    const char *name;        /* _name of the nTRN above the shape, or "" */
+} dacvox_instance;
+
+typedef struct dacvox_layer {
+    int32_t id;
+    const char *name;        /* "" when absent */
+    int hidden;
+    dacvox_rgba color;       /* _color, or 255,255,255,255 when absent */
+} dacvox_layer;
+
+typedef enum dacvox_material_type {
+    DACVOX_MATERIAL_DIFFUSE = 0,
+    DACVOX_MATERIAL_METAL = 1,
+    DACVOX_MATERIAL_GLASS = 2,
+    DACVOX_MATERIAL_EMIT = 3,
+    DACVOX_MATERIAL_BLEND = 4,
+    DACVOX_MATERIAL_MEDIA = 5,
+    DACVOX_MATERIAL_CLOUD = 6
+} dacvox_material_type;
+
+typedef struct dacvox_property {
+    const char *key;
+    const char *value;
+} dacvox_property;
+
+/* One palette entry's material (MATL, or the older MATT). Numeric fields are 0 unless set. */
+typedef struct dacvox_material {
+    uint32_t index;              /* palette index 0..255 */
+    dacvox_material_type type;
+    float weight, rough, spec, ior, att, flux, emit, ldr, metal, alpha, trans;
+    uint32_t num_properties;     /* every key/value as stored (MATT properties as named keys) */
+    const dacvox_property *properties;
+} dacvox_material;
+
+typedef struct dacvox_scene {
+    uint32_t version;                   /* 150, 200, ... as in the file header */
+    uint32_t num_models;
+    const dacvox_model *models;
+    uint32_t num_instances;             /* all instances, hidden ones included */
+    const dacvox_instance *instances;
+    uint32_t num_hidden_instances;
+    uint32_t num_layers;
+    const dacvox_layer *layers;
+    dacvox_rgba palette[256];           /* palette[c] is the colour of index c; [0] unused */
+    int has_palette;                    /* an RGBA chunk was present (else the default palette) */
+    uint32_t num_materials;             /* materials defined by MATL/MATT */
+    const dacvox_material *materials;
+    int has_imap;
+    uint8_t imap[256];                  /* IMAP as stored (display order only; never remaps c) */
+    uint32_t num_color_names;           /* NOTE chunk */
+    const char *const *color_names;
+    uint32_t num_cameras;               /* rCAM chunks seen (skipped) */
+    uint32_t num_render_objects;        /* rOBJ chunks seen (skipped) */
+    uint32_t num_unknown_chunks;        /* chunks skipped because unknown */
+    /* Flattened voxel stream: distinct world cells, sorted by (x, y, z). */
+    uint64_t num_voxels;
+    const dacvox_voxel *voxels;
+    int32_t bbox_min[3], bbox_max[3];   /* inclusive; all 0 when num_voxels == 0 */
+    void *internal_;                    /* owned by the library */
+} dacvox_scene;
+
+/* Reads a .vox from memory. *out receives a scene to free with dacvox_scene_destroy.
+ * options may be NULL (defaults). data is not referenced after the call returns. */
+DACVOX_API dacvox_status dacvox_vox_read_memory(const void *data, size_t size, const dacvox_vox_options *options,
+                                                dacvox_scene **out, dacvox_error *err);
+DACVOX_API dacvox_status dacvox_vox_read_file(const char *path, const dacvox_vox_options *options,
+                                              dacvox_scene **out, dacvox_error *err);
+DACVOX_API void dacvox_scene_destroy(dacvox_scene *scene);
+
+/* A scene that holds just a voxel stream and a palette (no models, no graph): what
+ * generators and numpy arrays produce. Voxels are copied, deduplicated (the last one of a
+ * cell wins) and sorted; c == 0 is rejected. palette may be NULL (default palette). */
+DACVOX_API dacvox_status dacvox_scene_from_voxels(const dacvox_voxel *voxels, size_t count,
+                                                  const dacvox_rgba *palette /* 256 or NULL */,
+                                                  const dacvox_allocator *allocator, dacvox_scene **out,
+                                                  dacvox_error *err);
+
+/* MagicaVoxel's default palette (256 entries, entry c = colour of index c). */
+DACVOX_API const dacvox_rgba *dacvox_default_palette(void);
+
+/* ---- writing ---- */
+typedef struct dacvox_vox_write_options {
+    size_t struct_size;                 /* sizeof(dacvox_vox_write_options) */
+    const dacvox_allocator *allocator;
+    uint32_t version;                   /* 150 (default) or 200 */
+    uint32_t max_model_side;            /* split into models of at most this side, default 256 */
+} dacvox_vox_write_options;
+
+DACVOX_API void dacvox_vox_write_options_defaults(dacvox_vox_write_options *options);
+
+/* Receives the bytes of a .vox as they are produced; return DACVOX_OK to continue. */
+typedef dacvox_status (*dacvox_write_fn)(void *user, const void *data, size_t size);
+
+/* Writes voxels (world cells) as a .vox whose reader gives back exactly these cells and
+ * colours: one model when the extent fits max_model_side, else several models placed by
+ * nTRN translations. palette may be NULL (default palette). */
+DACVOX_API dacvox_status dacvox_vox_write(const dacvox_voxel *voxels, size_t count, const dacvox_rgba *palette,
+                                          const dacvox_vox_write_options *options, dacvox_write_fn write,
+                                          void *user, dacvox_error *err);
+/* The same into a file, atomically (temporary file + rename; no partial file on failure). */
+DACVOX_API dacvox_status dacvox_vox_write_file(const char *path, const dacvox_voxel *voxels, size_t count,
+                                               const dacvox_rgba *palette, const dacvox_vox_write_options *options,
+                                               dacvox_error *err);
+/* Writes a scene's flattened voxels and palette (its materials too, as MATL chunks). */
+DACVOX_API dacvox_status dacvox_vox_write_scene_file(const char *path, const dacvox_scene *scene,
+                                                     const dacvox_vox_write_options *options, dacvox_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* DACVOX_VOX_H */

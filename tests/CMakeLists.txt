@@ -1,0 +1,25 @@
+# One executable per concern: tests/test_<concern>.c. Exit 0 = pass, 77 = skipped
+# (e.g. the shared corpus is absent), anything else = fail.
+set(DACVOX_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Shared .vox corpus (optional)")
+file(GLOB DACVOX_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
+foreach(src ${DACVOX_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} harness.c)
+  target_link_libraries(${name} PRIVATE dacvox_internal)
+  if(name MATCHES "^test_cli")
+    target_link_libraries(${name} PRIVATE dacvox_cli)
+  endif()
+  target_compile_options(${name} PRIVATE ${DACVOX_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    DACVOX_CORPUS_DIR="${DACVOX_CORPUS_DIR}"
+    DACVOX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DACVOX_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endforeach()
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+# Optional peer: sdsl-lite's dac_vector, compared against our DAC in a C++ test.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdsl" )
+  add_subdirectory(sdsl)
+endif()
