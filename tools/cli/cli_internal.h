@@ -28,6 +28,13 @@ int cli_parse_double(const char *s, double *out);
 /* 1 if path ends with suffix (case-insensitive). */
 int cli_has_suffix(const char *path, const char *suffix);
 
+/* Writes one "x y z c" line per voxel. 0 on success, 1 (after a message) on a write error. */
+int cli_print_voxels(cli_ctx *ctx, const dacvox_voxel *v, uint64_t n);
+
+/* Handlers by input format. */
+int cli_vox_info(cli_ctx *ctx, int argc, char **argv);
+int cli_vox_dump(cli_ctx *ctx, int argc, char **argv);
+
 /* Subcommands: argv[0] is the subcommand name. */
 int cli_cmd_info(cli_ctx *ctx, int argc, char **argv);
 int cli_cmd_dump(cli_ctx *ctx, int argc, char **argv);
