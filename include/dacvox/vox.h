@@ -11,7 +11,24 @@
  *
  * Every input is untrusted: truncation, lying sizes, overflowing SIZE products, voxels outside
  * their model, cycles or dangling ids in the scene graph give an error status and a message
- * (dacvox_error) - never a crash, an over-read or an unbounded allocation.
+ * (dacvox_error: chunk id in `where`, byte offset in `offset`) - never a crash, an over-read
+ * or an unbounded allocation. Memory use is a small multiple of the input size plus the
+ * voxel output. docs/VOX.md lists what is accepted and why. In short:
+ *   - Any version number is accepted (150 and 200 are what MagicaVoxel writes); the overlap
+ *     rule switches at 200.
+ *   - Within one model, XYZI behaves like MagicaVoxel's dense grid: a later entry for the same
+ *     cell replaces an earlier one, and colour index 0 means empty. Such entries are skipped
+ *     and counted (num_zero_color_voxels, num_overwritten_voxels), never an error.
+ *   - A voxel outside its model's SIZE is an error (DACVOX_ERROR_MALFORMED): no reader can
+ *     place it.
+ *   - RGBA chunks of 1020 bytes (255 entries) are accepted as well as the usual 1024.
+ *   - Teardown's compressed TDCZ chunk gives DACVOX_ERROR_UNSUPPORTED; a SLAB6/Build-engine
+ *     .vox (three int32 dimensions, no magic) gives DACVOX_ERROR_NOT_VOX saying so.
+ *   - Nodes may be shared (several nTRN above one nGRP or nSHP, as MagicaVoxel writes for
+ *     instanced groups); a cycle, a dangling or duplicate id, or a child of the wrong kind
+ *     (nTRN -> nGRP|nSHP, nGRP -> nTRN, node 0 an nTRN) is DACVOX_ERROR_SCENE_GRAPH.
+ *
+ * Thread safety: reading shares nothing; a scene is immutable after it is returned.
  */
 #ifndef DACVOX_VOX_H
 #define DACVOX_VOX_H
@@ -34,14 +51,20 @@ typedef struct dacvox_vox_options {
      * file with several models and no scene graph, model N modulo the model count. */
     int32_t frame;
     int flatten;                        /* nonzero (default): compute voxels[] and the bbox */
-    /* Resource limits (0 = no limit is never allowed; defaults in dacvox_vox_options_defaults) */
-    uint64_t max_file_bytes;            /* default 1 GiB */
-    uint64_t max_voxels;                /* total XYZI voxels over all models, default 1<<28 */
-    uint32_t max_model_side;            /* default 2048 (MagicaVoxel writes at most 256) */
-    uint32_t max_nodes;                 /* scene-graph nodes, default 1<<20 */
-    uint32_t max_depth;                 /* scene-graph depth, default 4096 */
+    /* Resource limits: exceeding one gives DACVOX_ERROR_LIMIT. 0 is invalid (there is no
+     * "unlimited"); defaults in dacvox_vox_options_defaults. */
+    uint64_t max_file_bytes;            /* input size, default 1 GiB */
+    /* default 1<<28; applies both to the XYZI voxels of all models together and to the
+     * voxels placed by all flattened instances together (before overlaps are merged) */
+    uint64_t max_voxels;
+    uint32_t max_model_side;            /* each SIZE dimension, default 2048 (MagicaVoxel: 256) */
+    /* scene-graph nodes, default 1<<20; applies to the node chunks and to the node visits
+     * of the flattening walk (a shared subtree counts once per parent) */
+    uint32_t max_nodes;
+    uint32_t max_depth;                 /* nodes on one root-to-shape path, default 4096 */
 } dacvox_vox_options;
 
+/* Fills every field with its default (struct_size included). */
 DACVOX_API void dacvox_vox_options_defaults(dacvox_vox_options *options);
 
 typedef struct dacvox_model {
@@ -109,6 +132,8 @@ typedef struct dacvox_scene {
     uint8_t imap[256];                  /* IMAP as stored (display order only; never remaps c) */
     uint32_t num_color_names;           /* NOTE chunk */
     const char *const *color_names;
+    uint64_t num_zero_color_voxels;     /* XYZI entries with colour index 0 (empty, skipped) */
+    uint64_t num_overwritten_voxels;    /* XYZI entries replaced by a later one of the same model cell */
     uint32_t num_cameras;               /* rCAM chunks seen (skipped) */
     uint32_t num_render_objects;        /* rOBJ chunks seen (skipped) */
     uint32_t num_unknown_chunks;        /* chunks skipped because unknown */
@@ -119,17 +144,23 @@ typedef struct dacvox_scene {
     void *internal_;                    /* owned by the library */
 } dacvox_scene;
 
-/* Reads a .vox from memory. *out receives a scene to free with dacvox_scene_destroy.
- * options may be NULL (defaults). data is not referenced after the call returns. */
+/* Reads a .vox from memory. *out receives a scene to free with dacvox_scene_destroy (on
+ * failure *out is NULL). options may be NULL (defaults); an options struct_size smaller than
+ * sizeof(dacvox_vox_options), a zero limit or a frame below DACVOX_FRAME_STATIC is
+ * DACVOX_ERROR_INVALID_ARGUMENT. data may be NULL only when size is 0. data is not
+ * referenced after the call returns. err may be NULL. */
 DACVOX_API dacvox_status dacvox_vox_read_memory(const void *data, size_t size, const dacvox_vox_options *options,
                                                 dacvox_scene **out, dacvox_error *err);
+/* The same from a file (at most options->max_file_bytes bytes, else DACVOX_ERROR_LIMIT). */
 DACVOX_API dacvox_status dacvox_vox_read_file(const char *path, const dacvox_vox_options *options,
                                               dacvox_scene **out, dacvox_error *err);
+/* Frees a scene and everything it points to. NULL is a no-op. */
 DACVOX_API void dacvox_scene_destroy(dacvox_scene *scene);
 
 /* A scene that holds just a voxel stream and a palette (no models, no graph): what
  * generators and numpy arrays produce. Voxels are copied, deduplicated (the last one of a
- * cell wins) and sorted; c == 0 is rejected. palette may be NULL (default palette). */
+ * cell wins) and sorted; c == 0 is DACVOX_ERROR_INVALID_ARGUMENT. voxels may be NULL when
+ * count is 0. palette may be NULL (default palette; has_palette is then 0). version is 200. */
 DACVOX_API dacvox_status dacvox_scene_from_voxels(const dacvox_voxel *voxels, size_t count,
                                                   const dacvox_rgba *palette /* 256 or NULL */,
                                                   const dacvox_allocator *allocator, dacvox_scene **out,

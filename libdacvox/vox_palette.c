@@ -1,0 +1,77 @@
+/* MagicaVoxel's default palette, used when a file has no RGBA chunk. The values are the
+ * 256-entry table published with the .vox format (0xAABBGGRR, entry c = colour of index c):
+ * a 6x6x6 colour cube (215 entries, black left out), then ramps of red, green, blue and grey. */
+#include "dacvox/dacvox.h"
+
+/* Kept in the published 0xAABBGGRR notation so it can be checked against the spec at a glance. */
+#define DV_ABGR(v) {(uint8_t)((v) & 0xffu), (uint8_t)(((v) >> 8) & 0xffu), (uint8_t)(((v) >> 16) & 0xffu), \
+                    (uint8_t)(((v) >> 24) & 0xffu)}
+
+static const dacvox_rgba dv_default_palette[256] = {
+    DV_ABGR(0x00000000), DV_ABGR(0xffffffff), DV_ABGR(0xffccffff), DV_ABGR(0xff99ffff),
+    DV_ABGR(0xff66ffff), DV_ABGR(0xff33ffff), DV_ABGR(0xff00ffff), DV_ABGR(0xffffccff),
+    DV_ABGR(0xffccccff), DV_ABGR(0xff99ccff), DV_ABGR(0xff66ccff), DV_ABGR(0xff33ccff),
+    DV_ABGR(0xff00ccff), DV_ABGR(0xffff99ff), DV_ABGR(0xffcc99ff), DV_ABGR(0xff9999ff),
+    DV_ABGR(0xff6699ff), DV_ABGR(0xff3399ff), DV_ABGR(0xff0099ff), DV_ABGR(0xffff66ff),
+    DV_ABGR(0xffcc66ff), DV_ABGR(0xff9966ff), DV_ABGR(0xff6666ff), DV_ABGR(0xff3366ff),
+    DV_ABGR(0xff0066ff), DV_ABGR(0xffff33ff), DV_ABGR(0xffcc33ff), DV_ABGR(0xff9933ff),
+    DV_ABGR(0xff6633ff), DV_ABGR(0xff3333ff), DV_ABGR(0xff0033ff), DV_ABGR(0xffff00ff),
+    DV_ABGR(0xffcc00ff), DV_ABGR(0xff9900ff), DV_ABGR(0xff6600ff), DV_ABGR(0xff3300ff),
+    DV_ABGR(0xff0000ff), DV_ABGR(0xffffffcc), DV_ABGR(0xffccffcc), DV_ABGR(0xff99ffcc),
+    DV_ABGR(0xff66ffcc), DV_ABGR(0xff33ffcc), DV_ABGR(0xff00ffcc), DV_ABGR(0xffffcccc),
+    DV_ABGR(0xffcccccc), DV_ABGR(0xff99cccc), DV_ABGR(0xff66cccc), DV_ABGR(0xff33cccc),
+    DV_ABGR(0xff00cccc), DV_ABGR(0xffff99cc), DV_ABGR(0xffcc99cc), DV_ABGR(0xff9999cc),
+    DV_ABGR(0xff6699cc), DV_ABGR(0xff3399cc), DV_ABGR(0xff0099cc), DV_ABGR(0xffff66cc),
+    DV_ABGR(0xffcc66cc), DV_ABGR(0xff9966cc), DV_ABGR(0xff6666cc), DV_ABGR(0xff3366cc),
+    DV_ABGR(0xff0066cc), DV_ABGR(0xffff33cc), DV_ABGR(0xffcc33cc), DV_ABGR(0xff9933cc),
+    DV_ABGR(0xff6633cc), DV_ABGR(0xff3333cc), DV_ABGR(0xff0033cc), DV_ABGR(0xffff00cc),
+    DV_ABGR(0xffcc00cc), DV_ABGR(0xff9900cc), DV_ABGR(0xff6600cc), DV_ABGR(0xff3300cc),
+    DV_ABGR(0xff0000cc), DV_ABGR(0xffffff99), DV_ABGR(0xffccff99), DV_ABGR(0xff99ff99),
+    DV_ABGR(0xff66ff99), DV_ABGR(0xff33ff99), DV_ABGR(0xff00ff99), DV_ABGR(0xffffcc99),
+    DV_ABGR(0xffcccc99), DV_ABGR(0xff99cc99), DV_ABGR(0xff66cc99), DV_ABGR(0xff33cc99),
+    DV_ABGR(0xff00cc99), DV_ABGR(0xffff9999), DV_ABGR(0xffcc9999), DV_ABGR(0xff999999),
+    DV_ABGR(0xff669999), DV_ABGR(0xff339999), DV_ABGR(0xff009999), DV_ABGR(0xffff6699),
+    DV_ABGR(0xffcc6699), DV_ABGR(0xff996699), DV_ABGR(0xff666699), DV_ABGR(0xff336699),
+    DV_ABGR(0xff006699), DV_ABGR(0xffff3399), DV_ABGR(0xffcc3399), DV_ABGR(0xff993399),
+    DV_ABGR(0xff663399), DV_ABGR(0xff333399), DV_ABGR(0xff003399), DV_ABGR(0xffff0099),
+    DV_ABGR(0xffcc0099), DV_ABGR(0xff990099), DV_ABGR(0xff660099), DV_ABGR(0xff330099),
+    DV_ABGR(0xff000099), DV_ABGR(0xffffff66), DV_ABGR(0xffccff66), DV_ABGR(0xff99ff66),
+    DV_ABGR(0xff66ff66), DV_ABGR(0xff33ff66), DV_ABGR(0xff00ff66), DV_ABGR(0xffffcc66),
+    DV_ABGR(0xffcccc66), DV_ABGR(0xff99cc66), DV_ABGR(0xff66cc66), DV_ABGR(0xff33cc66),
+    DV_ABGR(0xff00cc66), DV_ABGR(0xffff9966), DV_ABGR(0xffcc9966), DV_ABGR(0xff999966),
+    DV_ABGR(0xff669966), DV_ABGR(0xff339966), DV_ABGR(0xff009966), DV_ABGR(0xffff6666),
+    DV_ABGR(0xffcc6666), DV_ABGR(0xff996666), DV_ABGR(0xff666666), DV_ABGR(0xff336666),
+    DV_ABGR(0xff006666), DV_ABGR(0xffff3366), DV_ABGR(0xffcc3366), DV_ABGR(0xff993366),
+    DV_ABGR(0xff663366), DV_ABGR(0xff333366), DV_ABGR(0xff003366), DV_ABGR(0xffff0066),
+    DV_ABGR(0xffcc0066), DV_ABGR(0xff990066), DV_ABGR(0xff660066), DV_ABGR(0xff330066),
+    DV_ABGR(0xff000066), DV_ABGR(0xffffff33), DV_ABGR(0xffccff33), DV_ABGR(0xff99ff33),
+    DV_ABGR(0xff66ff33), DV_ABGR(0xff33ff33), DV_ABGR(0xff00ff33), DV_ABGR(0xffffcc33),
+    DV_ABGR(0xffcccc33), DV_ABGR(0xff99cc33), DV_ABGR(0xff66cc33), DV_ABGR(0xff33cc33),
+    DV_ABGR(0xff00cc33), DV_ABGR(0xffff9933), DV_ABGR(0xffcc9933), DV_ABGR(0xff999933),
+    DV_ABGR(0xff669933), DV_ABGR(0xff339933), DV_ABGR(0xff009933), DV_ABGR(0xffff6633),
+    DV_ABGR(0xffcc6633), DV_ABGR(0xff996633), DV_ABGR(0xff666633), DV_ABGR(0xff336633),
+    DV_ABGR(0xff006633), DV_ABGR(0xffff3333), DV_ABGR(0xffcc3333), DV_ABGR(0xff993333),
+    DV_ABGR(0xff663333), DV_ABGR(0xff333333), DV_ABGR(0xff003333), DV_ABGR(0xffff0033),
+    DV_ABGR(0xffcc0033), DV_ABGR(0xff990033), DV_ABGR(0xff660033), DV_ABGR(0xff330033),
+    DV_ABGR(0xff000033), DV_ABGR(0xffffff00), DV_ABGR(0xffccff00), DV_ABGR(0xff99ff00),
+    DV_ABGR(0xff66ff00), DV_ABGR(0xff33ff00), DV_ABGR(0xff00ff00), DV_ABGR(0xffffcc00),
+    DV_ABGR(0xffcccc00), DV_ABGR(0xff99cc00), DV_ABGR(0xff66cc00), DV_ABGR(0xff33cc00),
+    DV_ABGR(0xff00cc00), DV_ABGR(0xffff9900), DV_ABGR(0xffcc9900), DV_ABGR(0xff999900),
+    DV_ABGR(0xff669900), DV_ABGR(0xff339900), DV_ABGR(0xff009900), DV_ABGR(0xffff6600),
+    DV_ABGR(0xffcc6600), DV_ABGR(0xff996600), DV_ABGR(0xff666600), DV_ABGR(0xff336600),
+    DV_ABGR(0xff006600), DV_ABGR(0xffff3300), DV_ABGR(0xffcc3300), DV_ABGR(0xff993300),
+    DV_ABGR(0xff663300), DV_ABGR(0xff333300), DV_ABGR(0xff003300), DV_ABGR(0xffff0000),
+    DV_ABGR(0xffcc0000), DV_ABGR(0xff990000), DV_ABGR(0xff660000), DV_ABGR(0xff330000),
+    DV_ABGR(0xff0000ee), DV_ABGR(0xff0000dd), DV_ABGR(0xff0000bb), DV_ABGR(0xff0000aa),
+    DV_ABGR(0xff000088), DV_ABGR(0xff000077), DV_ABGR(0xff000055), DV_ABGR(0xff000044),
+    DV_ABGR(0xff000022), DV_ABGR(0xff000011), DV_ABGR(0xff00ee00), DV_ABGR(0xff00dd00),
+    DV_ABGR(0xff00bb00), DV_ABGR(0xff00aa00), DV_ABGR(0xff008800), DV_ABGR(0xff007700),
+    DV_ABGR(0xff005500), DV_ABGR(0xff004400), DV_ABGR(0xff002200), DV_ABGR(0xff001100),
+    DV_ABGR(0xffee0000), DV_ABGR(0xffdd0000), DV_ABGR(0xffbb0000), DV_ABGR(0xffaa0000),
+    DV_ABGR(0xff880000), DV_ABGR(0xff770000), DV_ABGR(0xff550000), DV_ABGR(0xff440000),
+    DV_ABGR(0xff220000), DV_ABGR(0xff110000), DV_ABGR(0xffeeeeee), DV_ABGR(0xffdddddd),
+    DV_ABGR(0xffbbbbbb), DV_ABGR(0xffaaaaaa), DV_ABGR(0xff888888), DV_ABGR(0xff777777),
+    DV_ABGR(0xff555555), DV_ABGR(0xff444444), DV_ABGR(0xff222222), DV_ABGR(0xff111111)
+};
+
+const dacvox_rgba *dacvox_default_palette(void) { return dv_default_palette; }
