@@ -1,0 +1,128 @@
+/* Validation of a serialised DAC found in an untrusted buffer: after it accepts, the reader
+ * dv_dac_get cannot leave the structure for any index below the descriptor's count. */
+#include "dac.h"
+#include "util.h"
+
+#define GPU_WORD_LIMIT ((uint64_t)1 << 32)
+
+/* Error at word w of the buffer (reported as a byte offset), or with no location. */
+#define INVALID_AT(w, ...) dv_error(err, DACVOX_ERROR_INVALID_BLOB, "dac", (uint64_t)(w) * 4u, __VA_ARGS__)
+#define INVALID(...) dv_error(err, DACVOX_ERROR_INVALID_BLOB, "dac", DACVOX_NO_OFFSET, __VA_ARGS__)
+
+/* Index of the first word with a set bit in bits [from, to) counted from word w0, or
+ * SIZE_MAX when they are all zero. */
+static size_t first_set_bit_word(const uint32_t *words, size_t w0, uint64_t from, uint64_t to)
+{
+    while (from < to) {
+        size_t w = w0 + (size_t)(from >> 5);
+        unsigned bit = (unsigned)(from & 31u);
+        unsigned n = to - from < 32u - bit ? (unsigned)(to - from) : 32u - bit;
+        uint32_t mask = (n == 32u ? 0xFFFFFFFFu : (1u << n) - 1u) << bit;
+        if (words[w] & mask) return w;
+        from += n;
+    }
+    return SIZE_MAX;
+}
+
+static uint32_t low_bits(uint64_t n) { return n >= 32 ? 0xFFFFFFFFu : (uint32_t)((1u << n) - 1u); }
+
+/* Checks the continuation words and rank words of a non-last level and counts its set bits. */
+static dacvox_status check_blocks(const uint32_t *words, size_t level_base, uint64_t m, unsigned b, unsigned level,
+                                  uint64_t *ones_out, dacvox_error *err)
+{
+    uint64_t blocks = (m + DV_DAC_BLOCK_ENTRIES - 1) / DV_DAC_BLOCK_ENTRIES, blk, ones = 0;
+    for (blk = 0; blk < blocks; blk++) {
+        size_t block = level_base + (size_t)blk * (2u * b + 3u);
+        uint64_t e = m - blk * DV_DAC_BLOCK_ENTRIES; /* entries in this block */
+        uint32_t c0 = words[block + b], rank_mid = words[block + b + 1], c1 = words[block + b + 2];
+        uint32_t valid0 = low_bits(e), valid1 = e > 32 ? low_bits(e - 32) : 0u;
+        size_t w;
+        if ((c0 & ~valid0) || (c1 & ~valid1))
+            return INVALID_AT(block + b + ((c0 & ~valid0) ? 0u : 2u),
+                              "level %u: continuation bit set past the level's last entry (block %llu)", level,
+                              (unsigned long long)blk);
+        ones += dv_popcount32(c0);
+        if (rank_mid != ones)
+            return INVALID_AT(block + b + 1, "level %u: rank word holds %lu, its bits count %llu", level,
+                              (unsigned long)rank_mid, (unsigned long long)ones);
+        ones += dv_popcount32(c1);
+        if (e < DV_DAC_BLOCK_ENTRIES) { /* the short last block: unused chunk slots are zero */
+            w = e < 32 ? first_set_bit_word(words, block, e * b, 32u * b)
+                       : first_set_bit_word(words, block + b + 3u, (e - 32) * b, ((e - 32) * b + 31) / 32 * 32);
+            if (w != SIZE_MAX)
+                return INVALID_AT(w, "level %u: unused chunk bits are not zero (block %llu)", level,
+                                  (unsigned long long)blk);
+        }
+    }
+    *ones_out = ones;
+    return DACVOX_OK;
+}
+
+dacvox_status dv_dac_validate(const uint32_t *words, size_t total_words, dv_dac_desc desc, uint64_t bound,
+                              size_t *first_word, size_t *extent_words, dacvox_error *err)
+{
+    uint64_t limit = total_words < GPU_WORD_LIMIT ? total_words : GPU_WORD_LIMIT;
+    uint64_t m, offset = 0;
+    uint32_t levels = dv_dac_desc_levels(desc), l, sum = 0;
+    size_t base = desc.base;
+    dacvox_status st;
+    if (!words && total_words)
+        return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "dac", DACVOX_NO_OFFSET, "NULL buffer");
+    for (l = 0; l < (uint32_t)DV_DAC_MAX_LEVELS; l++) {
+        uint32_t b = dv_dac_desc_width(desc, l);
+        if (l >= levels && b != 0)
+            return INVALID("descriptor: width of level %lu follows an absent level", (unsigned long)l);
+        if (b > 32)
+            return INVALID("descriptor: level %lu width %lu exceeds 32 bits", (unsigned long)l, (unsigned long)b);
+        sum += b;
+    }
+    if (sum > 32)
+        return INVALID("descriptor: widths sum to %lu bits, more than 32", (unsigned long)sum);
+    if (levels > 0 && desc.count == 0)
+        return INVALID("descriptor: %lu levels but no values", (unsigned long)levels);
+    if (base < (levels ? levels - 1 : 0) || base > limit)
+        return INVALID("descriptor: base word %lu does not leave room for %lu table words in %llu",
+                       (unsigned long)desc.base, (unsigned long)(levels ? levels - 1 : 0), (unsigned long long)limit);
+
+    m = desc.count;
+    for (l = 0; l < levels; l++) {
+        unsigned b = dv_dac_desc_width(desc, l);
+        int last = l + 1 == levels;
+        uint64_t size;
+        if (l > 0) {
+            if (words[base - l] != offset)
+                return INVALID_AT(base - l, "level %lu offset is %lu words, the levels before it take %llu",
+                                  (unsigned long)l, (unsigned long)words[base - l], (unsigned long long)offset);
+            if (m == 0)
+                return INVALID_AT(base - l, "level %lu is empty: no entry of the level before continues",
+                                  (unsigned long)l);
+        }
+        size = dv_dac_level_words(m, b, last);
+        if (base + offset + size > limit)
+            return INVALID_AT(base + offset, "level %lu (%llu words) runs past the buffer's usable %llu words",
+                              (unsigned long)l, (unsigned long long)size, (unsigned long long)limit);
+        if (!last) {
+            st = check_blocks(words, base + (size_t)offset, m, b, l, &m, err);
+            if (st != DACVOX_OK) return st;
+        } else {
+            size_t w = first_set_bit_word(words, base + (size_t)offset, m * b, size * 32);
+            if (w != SIZE_MAX)
+                return INVALID_AT(w, "level %lu: bits past its last entry are not zero", (unsigned long)l);
+        }
+        offset += size;
+    }
+
+    /* values are below 2^sum by construction, so only a tighter bound needs decoding */
+    if (desc.count > 0 && (sum < 32 ? bound < ((uint64_t)1 << sum) : bound < DV_DAC_NO_BOUND)) {
+        uint32_t i;
+        for (i = 0; i < desc.count; i++) {
+            uint32_t v = dv_dac_get(words, desc, i);
+            if (v >= bound)
+                return INVALID("value %lu at index %lu is not below the bound %llu", (unsigned long)v,
+                               (unsigned long)i, (unsigned long long)bound);
+        }
+    }
+    if (first_word) *first_word = base - (levels ? levels - 1 : 0);
+    if (extent_words) *extent_words = (size_t)offset + (levels ? levels - 1 : 0);
+    return DACVOX_OK;
+}
