@@ -47,6 +47,12 @@ if(DACVOX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(DACVOX_BUILD_FUZZERS)
+  # Coverage and sanitizers in everything a fuzzer links (clang; checked in tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
 
 add_subdirectory(libdacvox)
@@ -61,7 +67,7 @@ endif()
 if(DACVOX_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(DACVOX_BUILD_FUZZERS)
+if(DACVOX_BUILD_TESTS OR DACVOX_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 if(DACVOX_BUILD_EXAMPLES AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt")
