@@ -1,0 +1,114 @@
+/* Exact dedup of DAG records: open-addressing hash table over a per-level record store. The
+ * 32-bit hash picks the bucket and screens candidates; a match is always confirmed word by word. */
+#include "dag.h"
+
+#include <string.h>
+
+#define DV_TABLE_MIN_SLOTS 256u
+#define DV_TABLE_MAX_RECORDS (UINT32_MAX - 1u) /* ids are stored + 1 in a slot; DV_NONE stays free */
+
+static uint32_t hash_words(const uint32_t *w, uint32_t n)
+{
+    uint64_t h = 0x9E3779B97F4A7C15ull ^ n;
+    uint32_t i;
+    for (i = 0; i < n; i++) {
+        h = (h ^ w[i]) * 0xFF51AFD7ED558CCDull;
+        h ^= h >> 32;
+    }
+    h *= 0xC4CEB9FE1A85EC53ull;
+    h ^= h >> 29;
+    return (uint32_t)h;
+}
+
+void dv_node_table_init(dv_node_table *t, const dacvox_allocator *a)
+{
+    memset(t, 0, sizeof *t);
+    t->a = a;
+}
+
+void dv_node_table_free(dv_node_table *t)
+{
+    dv_free(t->a, t->words);
+    dv_free(t->a, t->start);
+    dv_free(t->a, t->slots);
+    dv_node_table_init(t, t->a);
+}
+
+/* Doubles the slot array, placing each entry by the hash it already stores. */
+static dacvox_status table_grow_slots(dv_node_table *t)
+{
+    size_t cap = t->slots ? (t->slot_mask + 1) * 2 : DV_TABLE_MIN_SLOTS, mask, i;
+    uint64_t *slots;
+    if (cap > SIZE_MAX / sizeof(uint64_t) || cap - 1 > (size_t)UINT32_MAX * 2 + 1) return DACVOX_ERROR_LIMIT;
+    slots = (uint64_t *)dv_calloc_array(t->a, cap, sizeof(uint64_t));
+    if (!slots) return DACVOX_ERROR_OUT_OF_MEMORY;
+    mask = cap - 1;
+    if (t->slots) {
+        for (i = 0; i <= t->slot_mask; i++) {
+            uint64_t s = t->slots[i];
+            size_t at;
+            if (!s) continue;
+            at = (size_t)(s >> 32) & mask;
+            while (slots[at]) at = (at + 1) & mask;
+            slots[at] = s;
+        }
+    }
+    dv_free(t->a, t->slots);
+    t->slots = slots;
+    t->slot_mask = mask;
+    return DACVOX_OK;
+}
+
+static int grow_u32(const dacvox_allocator *a, uint32_t **p, size_t len, size_t *cap, size_t need)
+{
+    size_t c = *cap ? *cap : 64;
+    uint32_t *q;
+    if (need <= *cap) return 1;
+    while (c < need) c = c > SIZE_MAX / 2 ? need : c * 2;
+    q = (uint32_t *)dv_realloc_array(a, *p, len, c, sizeof(uint32_t));
+    if (!q) return 0;
+    *p = q;
+    *cap = c;
+    return 1;
+}
+
+dacvox_status dv_node_table_intern(dv_node_table *t, const uint32_t *key, uint32_t n, uint32_t *id)
+{
+    uint32_t h = hash_words(key, n);
+    size_t at;
+    uint32_t rid;
+
+    if (!t->slots || (size_t)t->count + 1 > (t->slot_mask + 1) / 2) {
+        /* Keep the load at most 1/2 so probes stay short. */
+        dacvox_status s = table_grow_slots(t);
+        if (s != DACVOX_OK) return s;
+    }
+    at = h & t->slot_mask;
+    for (;;) {
+        uint64_t s = t->slots[at];
+        if (!s) break;
+        if ((uint32_t)(s >> 32) == h) {
+            uint32_t cand = (uint32_t)s - 1;
+            uint32_t len = t->start[cand + 1] - t->start[cand];
+            if (len == n && memcmp(t->words + t->start[cand], key, n * sizeof(uint32_t)) == 0) {
+                *id = cand;
+                return DACVOX_OK;
+            }
+        }
+        at = (at + 1) & t->slot_mask;
+    }
+
+    if (t->count >= DV_TABLE_MAX_RECORDS || t->words_len + n > UINT32_MAX) return DACVOX_ERROR_LIMIT;
+    if (!grow_u32(t->a, &t->words, t->words_len, &t->words_cap, t->words_len + n) ||
+        !grow_u32(t->a, &t->start, t->count ? (size_t)t->count + 1 : 0, &t->start_cap, (size_t)t->count + 2))
+        return DACVOX_ERROR_OUT_OF_MEMORY;
+    rid = t->count;
+    if (rid == 0) t->start[0] = 0;
+    memcpy(t->words + t->words_len, key, n * sizeof(uint32_t));
+    t->words_len += n;
+    t->start[rid + 1] = (uint32_t)t->words_len;
+    t->count++;
+    t->slots[at] = ((uint64_t)h << 32) | ((uint64_t)rid + 1);
+    *id = rid;
+    return DACVOX_OK;
+}
