@@ -17,6 +17,8 @@ uint64_t dv_dac_level_words(uint64_t m, unsigned b, int last)
     return words;
 }
 
+uint64_t dv_dac_prefix_words(unsigned levels) { return DV_DAC_HEADER_WORDS + (levels ? levels - 1u : 0u); }
+
 uint32_t dv_dac_desc_width(dv_dac_desc desc, uint32_t level)
 {
     if (level < 4u) return (desc.widths_lo >> (8u * level)) & 0xFFu;
@@ -88,7 +90,7 @@ dacvox_status dv_dac_serialize(const uint32_t *values, size_t n, const dv_dac_pl
     size_t i, base;
     uint64_t end;
     dacvox_status st;
-    if (!plan || !desc || (n && !values) || (plan->words && !words))
+    if (!plan || !desc || (n && !values) || !words)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "dac", DACVOX_NO_OFFSET, "NULL argument");
     if (n > UINT32_MAX)
         return dv_error(err, DACVOX_ERROR_LIMIT, "dac", DACVOX_NO_OFFSET,
@@ -96,7 +98,7 @@ dacvox_status dv_dac_serialize(const uint32_t *values, size_t n, const dv_dac_pl
     if ((st = check_plan(values, n, plan, err)) != DACVOX_OK) return st;
     levels = plan->levels;
     end = (uint64_t)pos + plan->words;
-    if (end > ((uint64_t)1 << 32) || pos + (levels ? levels - 1 : 0) > UINT32_MAX)
+    if (end > ((uint64_t)1 << 32))
         return dv_error(err, DACVOX_ERROR_LIMIT, "dac", DACVOX_NO_OFFSET,
                         "structure would end at word %llu, beyond the 2^32 words a GPU index reaches",
                         (unsigned long long)end);
@@ -105,12 +107,22 @@ dacvox_status dv_dac_serialize(const uint32_t *values, size_t n, const dv_dac_pl
                         "%llu words needed at word %llu, buffer holds %llu", (unsigned long long)plan->words,
                         (unsigned long long)pos, (unsigned long long)capacity);
 
-    base = pos + (levels ? levels - 1 : 0);
-    if (plan->words) memset(words + pos, 0, (size_t)plan->words * sizeof *words);
+    base = pos + (size_t)dv_dac_prefix_words(levels);
+    desc->base = (uint32_t)base;
+    desc->count = (uint32_t)n;
+    desc->widths_lo = desc->widths_hi = 0;
+    for (l = 0; l < levels; l++) {
+        if (l < 4) desc->widths_lo |= (uint32_t)plan->widths[l] << (8u * l);
+        else desc->widths_hi |= (uint32_t)plan->widths[l] << (8u * (l - 4u));
+    }
+    memset(words + pos, 0, (size_t)plan->words * sizeof *words);
+    words[base - 1] = desc->count;
+    words[base - 2] = desc->widths_lo;
+    words[base - 3] = desc->widths_hi;
     for (l = 0; l < levels; l++) {
         level_base[l] = l == 0 ? base
                                : level_base[l - 1] + (size_t)dv_dac_level_words(plan->counts[l - 1], plan->widths[l - 1], 0);
-        if (l > 0) words[base - l] = (uint32_t)(level_base[l] - base);
+        if (l > 0) words[base - DV_DAC_HEADER_WORDS - l] = (uint32_t)(level_base[l] - base);
         at[l] = 0;
         ones[l] = 0;
     }
@@ -155,14 +167,6 @@ dacvox_status dv_dac_serialize(const uint32_t *values, size_t n, const dv_dac_pl
             size_t block = level_base[l] + (size_t)(plan->counts[l] / DV_DAC_BLOCK_ENTRIES) * (2u * plan->widths[l] + 3u);
             words[block + plan->widths[l] + 1] = ones[l];
         }
-    }
-
-    desc->base = (uint32_t)base;
-    desc->count = (uint32_t)n;
-    desc->widths_lo = desc->widths_hi = 0;
-    for (l = 0; l < levels; l++) {
-        if (l < 4) desc->widths_lo |= (uint32_t)plan->widths[l] << (8u * l);
-        else desc->widths_hi |= (uint32_t)plan->widths[l] << (8u * (l - 4u));
     }
     return DACVOX_OK;
 }

@@ -6,9 +6,11 @@
  * that bit among the level's set bits is the entry's index in the next level.
  *
  * Layout (docs/DAC.md has the diagram). All offsets are 32-bit word offsets.
- *   [ offset table: L-1 words ][ level 0 ][ level 1 ] ... [ level L-1 ]
- *                              ^ desc.base
- *   - the table is stored backwards: words[base - l] = offset of level l from base (l >= 1);
+ *   [ table: L-1 words ][ widths_hi ][ widths_lo ][ count ][ level 0 ][ level 1 ] ... [ level L-1 ]
+ *                                                          ^ desc.base
+ *   - words[base - 1], [base - 2], [base - 3] repeat the descriptor's count and widths, so
+ *     the structure describes itself and the validator can check a descriptor against it;
+ *   - the table is stored backwards: words[base - 3 - l] = offset of level l from base (l >= 1);
  *   - a non-last level is a run of 64-entry blocks of 2b+3 words:
  *       [ chunks of entries 0..31: b words ][ C0 ][ R ][ C1 ][ chunks of entries 32..63: b words ]
  *     C0/C1 are the continuation bits of entries 0..31 / 32..63 (entry j at bit j mod 32),
@@ -40,6 +42,8 @@ extern "C" {
 
 #define DV_DAC_MAX_LEVELS 8
 #define DV_DAC_BLOCK_ENTRIES 64u
+/* Words before level 0 besides the offset table: count, widths_lo, widths_hi. */
+#define DV_DAC_HEADER_WORDS 3u
 /* Descriptor size when stored as words (dv_dac_desc_to_words). */
 #define DV_DAC_DESC_WORDS 4
 /* dv_dac_validate bound meaning "any 32-bit value". */
@@ -138,6 +142,8 @@ dacvox_status dv_dac_validate(const uint32_t *words, size_t total_words, dv_dac_
 /* ---- layout arithmetic shared by the planner, the writer and the validator ---- */
 /* Exact words of one level holding m entries of width b (last = no continuation bits). */
 uint64_t dv_dac_level_words(uint64_t m, unsigned b, int last);
+/* Words before level 0 (self-description and offset table) of a structure of `levels` levels. */
+uint64_t dv_dac_prefix_words(unsigned levels);
 
 #ifdef __cplusplus
 }

@@ -98,6 +98,8 @@ static void plan_fill(const dv_dac_histogram *hist, const uint8_t *widths, unsig
     entries_beyond(hist, beyond);
     memset(plan, 0, sizeof *plan);
     plan->levels = levels;
+    plan->words = DV_DAC_HEADER_WORDS;
+    plan->cost = 32.0 * DV_DAC_HEADER_WORDS;
     for (l = 0; l < levels; l++) {
         unsigned b = widths[l];
         int last = l + 1 == levels;

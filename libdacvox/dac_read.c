@@ -24,7 +24,7 @@ uint32_t dv_dac_get(const uint32_t *words, dv_dac_desc desc, uint32_t i)
     uint32_t level;
     for (level = 0u; level < 8u && b != 0u; level++) {
         uint32_t next_b = dv_dac_desc_width(desc, level + 1u);
-        if (level > 0u) level_base = desc.base + words[desc.base - level];
+        if (level > 0u) level_base = desc.base + words[desc.base - 3u - level];
         if (next_b == 0u) { /* last level: plain packed array */
             uint32_t phase = (p & 31u) * b;
             value = value | (read_field(words, level_base + (p >> 5) * b + (phase >> 5), phase & 31u, b) << shift);

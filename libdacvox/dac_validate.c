@@ -64,7 +64,7 @@ dacvox_status dv_dac_validate(const uint32_t *words, size_t total_words, dv_dac_
     uint64_t limit = total_words < GPU_WORD_LIMIT ? total_words : GPU_WORD_LIMIT;
     uint64_t m, offset = 0;
     uint32_t levels = dv_dac_desc_levels(desc), l, sum = 0;
-    size_t base = desc.base;
+    size_t base = desc.base, prefix = (size_t)dv_dac_prefix_words(levels);
     dacvox_status st;
     if (!words && total_words)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "dac", DACVOX_NO_OFFSET, "NULL buffer");
@@ -80,9 +80,15 @@ dacvox_status dv_dac_validate(const uint32_t *words, size_t total_words, dv_dac_
         return INVALID("descriptor: widths sum to %lu bits, more than 32", (unsigned long)sum);
     if (levels > 0 && desc.count == 0)
         return INVALID("descriptor: %lu levels but no values", (unsigned long)levels);
-    if (base < (levels ? levels - 1 : 0) || base > limit)
-        return INVALID("descriptor: base word %lu does not leave room for %lu table words in %llu",
-                       (unsigned long)desc.base, (unsigned long)(levels ? levels - 1 : 0), (unsigned long long)limit);
+    if (base < prefix || base > limit)
+        return INVALID("descriptor: base word %lu does not leave room for the %lu words before it in %llu",
+                       (unsigned long)desc.base, (unsigned long)prefix, (unsigned long long)limit);
+    if (words[base - 1] != desc.count || words[base - 2] != desc.widths_lo || words[base - 3] != desc.widths_hi)
+        return INVALID_AT(base - 3, "descriptor (count %lu, widths %08lx %08lx) differs from the structure's "
+                                    "(%lu, %08lx %08lx)",
+                          (unsigned long)desc.count, (unsigned long)desc.widths_hi, (unsigned long)desc.widths_lo,
+                          (unsigned long)words[base - 1], (unsigned long)words[base - 3],
+                          (unsigned long)words[base - 2]);
 
     m = desc.count;
     for (l = 0; l < levels; l++) {
@@ -90,11 +96,12 @@ dacvox_status dv_dac_validate(const uint32_t *words, size_t total_words, dv_dac_
         int last = l + 1 == levels;
         uint64_t size;
         if (l > 0) {
-            if (words[base - l] != offset)
-                return INVALID_AT(base - l, "level %lu offset is %lu words, the levels before it take %llu",
-                                  (unsigned long)l, (unsigned long)words[base - l], (unsigned long long)offset);
+            size_t at = base - DV_DAC_HEADER_WORDS - l;
+            if (words[at] != offset)
+                return INVALID_AT(at, "level %lu offset is %lu words, the levels before it take %llu",
+                                  (unsigned long)l, (unsigned long)words[at], (unsigned long long)offset);
             if (m == 0)
-                return INVALID_AT(base - l, "level %lu is empty: no entry of the level before continues",
+                return INVALID_AT(at, "level %lu is empty: no entry of the level before continues",
                                   (unsigned long)l);
         }
         size = dv_dac_level_words(m, b, last);
@@ -122,7 +129,7 @@ dacvox_status dv_dac_validate(const uint32_t *words, size_t total_words, dv_dac_
                                (unsigned long)i, (unsigned long long)bound);
         }
     }
-    if (first_word) *first_word = base - (levels ? levels - 1 : 0);
-    if (extent_words) *extent_words = (size_t)offset + (levels ? levels - 1 : 0);
+    if (first_word) *first_word = base - prefix;
+    if (extent_words) *extent_words = (size_t)offset + prefix;
     return DACVOX_OK;
 }

@@ -13,7 +13,7 @@
 uint64_t dv_rank_words(uint64_t n)
 {
     uint64_t rest = n % DV_RANK_GROUP_NODES;
-    return n / DV_RANK_GROUP_NODES * DV_RANK_GROUP_WORDS + (rest ? 1 + (rest + 2) / 3 : 0);
+    return DV_RANK_HEADER_WORDS + n / DV_RANK_GROUP_NODES * DV_RANK_GROUP_WORDS + (rest ? 1 + (rest + 2) / 3 : 0);
 }
 
 void dv_rank_desc_to_words(dv_rank_desc desc, uint32_t out[DV_RANK_DESC_WORDS])
@@ -70,7 +70,7 @@ dacvox_status dv_rank_serialize(const uint8_t *masks, size_t n, uint32_t *words,
     uint64_t total = 0, size, end;
     size_t i, first;
     uint32_t ones = 0;
-    if (!desc || (n && (!masks || !words)))
+    if (!desc || !words || (n && !masks))
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "rank", DACVOX_NO_OFFSET, "NULL argument");
     if (n > UINT32_MAX)
         return dv_error(err, DACVOX_ERROR_LIMIT, "rank", DACVOX_NO_OFFSET,
@@ -90,6 +90,7 @@ dacvox_status dv_rank_serialize(const uint8_t *masks, size_t n, uint32_t *words,
                         "%llu words needed at word %llu, buffer holds %llu", (unsigned long long)size,
                         (unsigned long long)pos, (unsigned long long)capacity);
 
+    pos += DV_RANK_HEADER_WORDS; /* pos is now the first group */
     for (first = 0; first < n; first += DV_RANK_GROUP_NODES) {
         size_t rest = n - first;
         unsigned used = (unsigned)((rest >= DV_RANK_GROUP_NODES ? DV_RANK_GROUP_NODES : rest) + 2) / 3, q;
@@ -109,6 +110,8 @@ dacvox_status dv_rank_serialize(const uint8_t *masks, size_t n, uint32_t *words,
     desc->base = (uint32_t)pos;
     desc->count = (uint32_t)n;
     desc->ones = ones;
+    words[pos - 2] = desc->count;
+    words[pos - 1] = desc->ones;
     return DACVOX_OK;
 }
 
@@ -144,11 +147,15 @@ dacvox_status dv_rank_validate(const uint32_t *words, size_t total_words, dv_ran
     uint64_t size = dv_rank_words(desc.count), ones = 0, first;
     if (!words && total_words)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "rank", DACVOX_NO_OFFSET, "NULL buffer");
-    if ((uint64_t)desc.base + size > limit)
+    if (desc.base < DV_RANK_HEADER_WORDS || (uint64_t)desc.base - DV_RANK_HEADER_WORDS + size > limit)
         return dv_error(err, DACVOX_ERROR_INVALID_BLOB, "rank", DACVOX_NO_OFFSET,
-                        "directory of %lu nodes (%llu words at word %lu) runs past the buffer's usable %llu words",
-                        (unsigned long)desc.count, (unsigned long long)size, (unsigned long)desc.base,
+                        "directory of %lu nodes (%llu words, groups at word %lu) does not fit the buffer's usable "
+                        "%llu words", (unsigned long)desc.count, (unsigned long long)size, (unsigned long)desc.base,
                         (unsigned long long)limit);
+    if (words[desc.base - 2] != desc.count || words[desc.base - 1] != desc.ones)
+        return INVALID_AT(desc.base - 2, "descriptor (%lu nodes, %lu set bits) differs from the directory's (%lu, %lu)",
+                          (unsigned long)desc.count, (unsigned long)desc.ones, (unsigned long)words[desc.base - 2],
+                          (unsigned long)words[desc.base - 1]);
     for (first = 0; first < desc.count; first += DV_RANK_GROUP_NODES) {
         uint64_t rest = desc.count - first;
         unsigned nodes = (unsigned)(rest >= DV_RANK_GROUP_NODES ? DV_RANK_GROUP_NODES : rest);

@@ -51,7 +51,7 @@ static void round_trip(const uint32_t *v, size_t n, const dv_dac_plan *plan, siz
 {
     size_t cap = pos + (size_t)plan->words + 3, i, first = 0, extent = 0;
     uint32_t *buf = (uint32_t *)malloc(cap * sizeof *buf);
-    uint32_t *exact = (uint32_t *)malloc((plan->words ? (size_t)plan->words : 1) * sizeof *exact);
+    uint32_t *exact = (uint32_t *)malloc((size_t)plan->words * sizeof *exact);
     uint32_t maxv = 0, words4[DV_DAC_DESC_WORDS];
     dv_dac_desc d, d0;
     dacvox_error e;
@@ -144,7 +144,7 @@ static void test_round_trips(void)
                 round_trip(v, n, &ch.dac, tu_rng_below(&r, 9), "optimal");
             }
             /* plain: one level of the maximum width, n*W bits rounded up to words */
-            CHECK(ch.plain.levels == (w ? 1u : 0u) && ch.plain.words == ((uint64_t)n * w + 31) / 32);
+            CHECK(ch.plain.levels == (w ? 1u : 0u) && ch.plain.words == 3 + ((uint64_t)n * w + 31) / 32);
             round_trip(v, n, &ch.plain, tu_rng_below(&r, 9), "plain");
             for (t = 0; t < (n > 1000 ? 3u : 12u); t++) {
                 dv_dac_histogram h;
@@ -255,7 +255,7 @@ static void test_errors(void)
     dv_dac_histogram_build(v, 0, &h);
     CHECK_STATUS(dv_dac_plan_widths(&h, widths, 1, 0.0, &q, &e), DACVOX_ERROR_INVALID_ARGUMENT);
     CHECK_STATUS(dv_dac_plan_widths(&h, widths, 0, 0.0, &q, &e), DACVOX_OK);
-    CHECK(q.words == 0 && q.levels == 0);
+    CHECK(q.words == 3 && q.levels == 0);
 }
 
 int main(void)

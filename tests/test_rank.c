@@ -54,9 +54,10 @@ static void check_directory(const uint8_t *m, size_t n, size_t pos, int every_bi
     CHECK_STATUS(dv_rank_serialize(m, n, buf, pos + size, pos, &d, &e), DACVOX_OK);
     for (i = 0; i < pos; i++) CHECK(buf[i] == CANARY);
     for (i = pos + size; i < cap; i++) CHECK(buf[i] == CANARY);
-    CHECK(d.base == pos && d.count == n);
-    /* size bounds derived from the layout: at least the mask bytes, at most 16 words per 45 */
-    CHECK(size * 4 >= n && size <= (n + 44) / 45 * 16);
+    CHECK(d.base == pos + 2 && d.count == n);
+    /* size bounds derived from the layout: 2 header words, then at least the mask bytes and
+     * at most 16 words per 45 nodes */
+    CHECK((size - 2) * 4 >= n && size - 2 <= (n + 44) / 45 * 16);
     for (i = 0; i < n; i++) {
         uint32_t mask, base;
         dv_rank_mask_and_base(buf, d, (uint32_t)i, &mask, &base);
@@ -126,9 +127,10 @@ static void test_limits(void)
     CHECK(e.status == DACVOX_ERROR_LIMIT && e.message[0]);
     CHECK_STATUS(dv_rank_serialize(NULL, 3, buf, 64, 0, &d, &e), DACVOX_ERROR_INVALID_ARGUMENT);
     for (i = 0; i < 64; i++) CHECK(buf[i] == CANARY);
-    CHECK_STATUS(dv_rank_serialize(NULL, 0, NULL, 0, 0, &d, &e), DACVOX_OK);
-    CHECK(d.count == 0 && d.ones == 0 && dv_rank_words(0) == 0);
-    CHECK_STATUS(dv_rank_validate(NULL, 0, d, &e), DACVOX_OK);
+    CHECK_STATUS(dv_rank_serialize(NULL, 0, buf, 2, 0, &d, &e), DACVOX_OK);
+    CHECK(d.count == 0 && d.ones == 0 && dv_rank_words(0) == 2);
+    CHECK_STATUS(dv_rank_validate(buf, 2, d, &e), DACVOX_OK);
+    CHECK_STATUS(dv_rank_validate(buf, 1, d, &e), DACVOX_ERROR_INVALID_BLOB);
 }
 
 /* Reads every node of a directory that validated from an exact-size heap copy: under ASan
@@ -170,8 +172,8 @@ static void test_corruption(void)
             }
         }
     }
-    /* descriptor flips: ones is always caught; base/count may land on another consistent
-     * reading, which must then stay inside the buffer */
+    /* descriptor flips: the header repeats count and ones, so every flip is caught; were one
+     * accepted, its reads must still stay inside the buffer */
     for (t = 0; t < DV_RANK_DESC_WORDS; t++) {
         for (bit = 0; bit < 32; bit++) {
             uint32_t w[DV_RANK_DESC_WORDS];
@@ -185,7 +187,7 @@ static void test_corruption(void)
             }
         }
     }
-    CHECK(accepted < 32);
+    CHECK(accepted == 0);
     /* every truncation is refused, reading only the words it is given */
     for (t = 0; t < size; t++) {
         uint32_t *cut = (uint32_t *)malloc((t ? t : 1) * sizeof *cut);
@@ -197,13 +199,22 @@ static void test_corruption(void)
     for (t = 0; t < 20000; t++) {
         size_t len = tu_rng_below(&r, 40);
         uint32_t *junk = (uint32_t *)malloc((len ? len : 1) * sizeof *junk);
-        for (i = 0; i < len; i++) junk[i] = (uint32_t)tu_rng_next(&r) & (t & 1 ? 0x0F0000FFu : 0xFFFFFFFFu);
+        /* mostly zero words: an all-empty directory is consistent, so some pass */
+        for (i = 0; i < len; i++) junk[i] = tu_rng_below(&r, 3) ? 0 : (uint32_t)tu_rng_next(&r);
         fd.base = tu_rng_below(&r, 8);
         fd.count = tu_rng_below(&r, 100);
-        fd.ones = tu_rng_below(&r, 300);
-        if (dv_rank_validate(junk, len, fd, &e) == DACVOX_OK) read_all(junk, fd);
+        fd.ones = tu_rng_below(&r, 2) ? 0 : tu_rng_below(&r, 300);
+        if (fd.base >= 2 && fd.base <= len && tu_rng_below(&r, 4)) { /* reach the deeper checks */
+            junk[fd.base - 2] = fd.count;
+            junk[fd.base - 1] = fd.ones;
+        }
+        if (dv_rank_validate(junk, len, fd, &e) == DACVOX_OK) {
+            read_all(junk, fd);
+            accepted++;
+        }
         free(junk);
     }
+    CHECK(accepted > 0);
     free(bad);
     free(good);
 }
