@@ -193,4 +193,61 @@ static inline void vb_scene(vb *b, uint32_t n, const int32_t *models, const char
     }
 }
 
+/* A small file with every chunk kind and a shared group: for the truncation and
+ * allocation-failure tests. */
+static inline void vb_rich(vb *b, uint32_t version)
+{
+    static const uint8_t m0[] = {0, 0, 0, 1, 1, 0, 0, 2, 1, 1, 1, 3, 0, 1, 0, 0};
+    static const uint8_t m1[] = {2, 0, 1, 4, 0, 2, 0, 5};
+    static const int32_t kids[3] = {2, 4, 6};
+    int32_t k8 = 8;
+    size_t at;
+    int k;
+    vb_init(b);
+    vb_header(b, version);
+    at = vb_begin(b, "PACK");
+    vb_u32(b, 2);
+    vb_end(b, at);
+    vb_model(b, 2, 2, 2, 4, m0);
+    vb_model(b, 3, 3, 2, 2, m1);
+    vb_trn(b, 0, 1, -1, NULL, NULL, NULL, NULL);
+    vb_grp(b, 1, 3, kids);
+    vb_trn(b, 2, 3, 0, "a", NULL, "20", "1 2 3");
+    vb_shp(b, 3, 0);
+    vb_trn(b, 4, 7, 1, "b", "1", "40", "-4 0 0");
+    vb_trn(b, 6, 7, 0, "c", NULL, NULL, "0 0 9");
+    vb_grp(b, 7, 1, &k8);
+    vb_trn(b, 8, 9, 0, "d", NULL, "98", NULL);
+    vb_shp(b, 9, 1);
+    vb_layr(b, 0, "base", NULL, "1 2 3");
+    vb_layr(b, 1, "off", "1", NULL);
+    at = vb_begin(b, "RGBA");
+    for (k = 0; k < 1024; k++) vb_u8(b, (uint8_t)(k * 5));
+    vb_end(b, at);
+    for (k = 1; k <= 3; k++) {
+        at = vb_begin(b, "MATL");
+        vb_i32(b, k);
+        vb_dict(b, 3, "_type", "_glass", "_rough", "0.5", "_ior", "1.3");
+        vb_end(b, at);
+    }
+    at = vb_begin(b, "MATT");
+    vb_i32(b, 9);
+    vb_i32(b, 1);
+    vb_u32(b, 0x3f000000u);
+    vb_u32(b, 2);
+    vb_u32(b, 0x3e800000u);
+    vb_end(b, at);
+    at = vb_begin(b, "IMAP");
+    for (k = 0; k < 256; k++) vb_u8(b, (uint8_t)k);
+    vb_end(b, at);
+    at = vb_begin(b, "NOTE");
+    vb_u32(b, 1);
+    vb_str(b, "note");
+    vb_end(b, at);
+    at = vb_begin(b, "rOBJ");
+    vb_dict(b, 1, "_type", "_bg");
+    vb_end(b, at);
+    vb_finish(b);
+}
+
 #endif
