@@ -20,7 +20,7 @@ typedef struct ref_grid {
     uint8_t *cells;  /* side^3, x fastest; 0 empty; geometry mode stores 1 */
 } ref_grid;
 
-static uint32_t ref_levels_for(uint64_t largest, uint32_t leaf_log2)
+static inline uint32_t ref_levels_for(uint64_t largest, uint32_t leaf_log2)
 {
     uint32_t l = 0;
     while (((uint64_t)1 << l) < largest) l++;
@@ -28,7 +28,7 @@ static uint32_t ref_levels_for(uint64_t largest, uint32_t leaf_log2)
 }
 
 /* The grid of voxels (applied in order: the last of a cell wins) in the root cube at origin. */
-static void ref_grid_make(ref_grid *g, const dacvox_voxel *v, size_t n, const int32_t origin[3], uint32_t levels,
+static inline void ref_grid_make(ref_grid *g, const dacvox_voxel *v, size_t n, const int32_t origin[3], uint32_t levels,
                           int geometry_only)
 {
     size_t i, side;
@@ -44,7 +44,7 @@ static void ref_grid_make(ref_grid *g, const dacvox_voxel *v, size_t n, const in
 }
 
 /* The grid of a voxel-stream build: origin = bbox min, L from the bbox's largest side. */
-static void ref_grid_from_voxels(ref_grid *g, const dacvox_voxel *v, size_t n, uint32_t leaf_log2, int geometry_only)
+static inline void ref_grid_from_voxels(ref_grid *g, const dacvox_voxel *v, size_t n, uint32_t leaf_log2, int geometry_only)
 {
     int32_t lo[3] = {v[0].x, v[0].y, v[0].z}, hi[3] = {v[0].x, v[0].y, v[0].z};
     uint64_t largest = 1;
@@ -62,16 +62,16 @@ static void ref_grid_from_voxels(ref_grid *g, const dacvox_voxel *v, size_t n, u
     ref_grid_make(g, v, n, lo, ref_levels_for(largest, leaf_log2), geometry_only);
 }
 
-static void ref_grid_free(ref_grid *g) { free(g->cells); }
+static inline void ref_grid_free(ref_grid *g) { free(g->cells); }
 
 static size_t ref_string_len;
-static int ref_cmp_strings(const void *a, const void *b)
+static inline int ref_cmp_strings(const void *a, const void *b)
 {
     return memcmp(*(const uint8_t *const *)a, *(const uint8_t *const *)b, ref_string_len);
 }
 
 /* The cube of side s at (x, y, z) of a cube string of side big, copied into out (x fastest). */
-static int ref_extract(const uint8_t *src, uint32_t big, uint32_t x, uint32_t y, uint32_t z, uint32_t s, uint8_t *out)
+static inline int ref_extract(const uint8_t *src, uint32_t big, uint32_t x, uint32_t y, uint32_t z, uint32_t s, uint8_t *out)
 {
     uint32_t i, j, k;
     int any = 0;
@@ -96,14 +96,14 @@ typedef struct ref_dag {
     ref_level *level;        /* [depths]; the last is the leaves */
 } ref_dag;
 
-static int ref_cmp_desc(const void *a, const void *b)
+static inline int ref_cmp_desc(const void *a, const void *b)
 {
     uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
     return x < y ? 1 : x > y ? -1 : 0;
 }
 
 /* Sorts the strings and drops repeats; returns the distinct count (strings compacted in place). */
-static size_t ref_unique(uint8_t **s, size_t n, size_t len)
+static inline size_t ref_unique(uint8_t **s, size_t n, size_t len)
 {
     size_t i, out = 0;
     ref_string_len = len;
@@ -114,7 +114,7 @@ static size_t ref_unique(uint8_t **s, size_t n, size_t len)
     return out;
 }
 
-static void ref_dag_build(ref_dag *r, const ref_grid *g, uint32_t leaf_log2)
+static inline void ref_dag_build(ref_dag *r, const ref_grid *g, uint32_t leaf_log2)
 {
     uint32_t d, depths = g->levels - leaf_log2 + 1;
     uint8_t **distinct = NULL;
@@ -163,7 +163,7 @@ static void ref_dag_build(ref_dag *r, const ref_grid *g, uint32_t leaf_log2)
     free(distinct);
 }
 
-static void ref_dag_free(ref_dag *r)
+static inline void ref_dag_free(ref_dag *r)
 {
     uint32_t d;
     for (d = 0; d < r->depths; d++) free(r->level[d].refs);
@@ -172,7 +172,7 @@ static void ref_dag_free(ref_dag *r)
 
 /* Everything the reference fixes: per-level counts and reference counts, plus the canonical
  * order rule (descending refs, ties by first use in the level above). Returns failures. */
-static int ref_check_dag(const dv_dag *dag, const ref_dag *r, const char *what)
+static inline int ref_check_dag(const dv_dag *dag, const ref_dag *r, const char *what)
 {
     int fails = 0;
     uint32_t d, i;
@@ -234,7 +234,7 @@ static int ref_check_dag(const dv_dag *dag, const ref_dag *r, const char *what)
 }
 
 /* The DAG's cells equal the grid's, cell by cell over the root cube. */
-static int ref_check_cells(const dv_dag *dag, const ref_grid *g)
+static inline int ref_check_cells(const dv_dag *dag, const ref_grid *g)
 {
     uint32_t x, y, z, s = g->side;
     int fails = 0;
@@ -252,7 +252,7 @@ static int ref_check_cells(const dv_dag *dag, const ref_grid *g)
 }
 
 /* Bit-for-bit equality of two DAGs (everything but the memory figures). */
-static int ref_same_dag(const dv_dag *a, const dv_dag *b)
+static inline int ref_same_dag(const dv_dag *a, const dv_dag *b)
 {
     uint32_t d;
     if (a->levels != b->levels || a->leaf_log2 != b->leaf_log2 || a->inner_levels != b->inner_levels ||
@@ -275,7 +275,7 @@ static int ref_same_dag(const dv_dag *a, const dv_dag *b)
 }
 
 /* Voxel sets equal: both sorted by (x, y, z) and deduplicated (last wins) by the reference. */
-static int ref_cmp_voxel(const void *pa, const void *pb)
+static inline int ref_cmp_voxel(const void *pa, const void *pb)
 {
     const dacvox_voxel *a = (const dacvox_voxel *)pa, *b = (const dacvox_voxel *)pb;
     if (a->x != b->x) return a->x < b->x ? -1 : 1;
@@ -285,7 +285,7 @@ static int ref_cmp_voxel(const void *pa, const void *pb)
 }
 
 /* The distinct cells of v (the last of a cell wins), sorted by (x, y, z); caller frees. */
-static dacvox_voxel *ref_unique_voxels(const dacvox_voxel *v, size_t n, int geometry_only, size_t *out_n)
+static inline dacvox_voxel *ref_unique_voxels(const dacvox_voxel *v, size_t n, int geometry_only, size_t *out_n)
 {
     dacvox_voxel *u = (dacvox_voxel *)malloc((n ? n : 1) * sizeof *u);
     size_t i, m = 0;
