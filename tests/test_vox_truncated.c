@@ -13,7 +13,7 @@
 
 static const char *const corpus_files[] = {
     "mmmm/obj_splatter3.vox", "py-vox-io/3x3x3.vox",  "vengi/rgb_small.vox",      "vengi/crabby.vox",
-    "vengi/robo.vox",         "voxel-model/chr_knight.vox", "vengi/vox_glasses.vox", "dot_vox/placeholder.vox",
+    "vengi/robo.vox",         "voxel-model/chr_knight.vox", "vengi/vox_glasses.vox", "vengi/testao.vox",
 };
 
 /* Byte offsets at which a chunk inside MAIN starts (or MAIN's children end). */
