@@ -49,7 +49,7 @@ dacvox_status dacvox_scene_from_voxels(const dacvox_voxel *voxels, size_t count,
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, NULL, DACVOX_NO_OFFSET, "voxels is NULL");
     for (i = 0; i < count; i++)
         if (voxels[i].c == 0)
-            return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, NULL, i,
+            return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, NULL, DACVOX_NO_OFFSET,
                             "voxel %zu at (%ld, %ld, %ld) has colour index 0 (empty)", i, (long)voxels[i].x,
                             (long)voxels[i].y, (long)voxels[i].z);
     scene = dv_scene_new(allocator);
