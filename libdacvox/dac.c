@@ -5,15 +5,22 @@
 
 #include <string.h>
 
+/* Block of width b: [Q0: b][C0][Q1: b][C1][R][C2][Q2: b][C3][Q3: b], 4b+5 words. */
+uint32_t dv_dac_quarter_chunks(unsigned b, unsigned q) { return q * b + q + 2u * (q >> 1); }
+uint32_t dv_dac_quarter_cont(unsigned b, unsigned q) { return (q + 1u - (q >> 1)) * b + q + (q >> 1); }
+uint32_t dv_dac_rank_word(unsigned b) { return 2u * b + 2u; }
+
 uint64_t dv_dac_level_words(uint64_t m, unsigned b, int last)
 {
     uint64_t full, rest, words;
     if (last) return (m * b + 31) / 32;
     full = m / DV_DAC_BLOCK_ENTRIES;
     rest = m % DV_DAC_BLOCK_ENTRIES;
-    words = full * (2u * b + 3u);
-    /* a short last block keeps its whole first half, so C0/R/C1 stay at fixed offsets */
-    if (rest) words += b + 3u + (rest > 32 ? ((rest - 32) * b + 31) / 32 : 0);
+    words = full * (4u * b + 5u);
+    /* a short last block keeps every word up to C2, so R and the C words stay in place */
+    if (rest > 96) words += 3u * b + 5u + ((rest - 96) * b + 31) / 32;
+    else if (rest > 64) words += 2u * b + 4u + ((rest - 64) * b + 31) / 32;
+    else if (rest > 0) words += 2u * b + 4u;
     return words;
 }
 
@@ -134,39 +141,29 @@ dacvox_status dv_dac_serialize(const uint32_t *values, size_t n, const dv_dac_pl
             unsigned b = plan->widths[l];
             uint32_t p = at[l]++;
             uint32_t chunk = (v >> shift) & low_mask(b);
-            size_t block, cont_word;
-            unsigned j, cont_bit;
+            unsigned k = p & 31u, q = (p >> 5) & 3u;
+            size_t block;
             if (l + 1 == levels) {
-                unsigned phase = (p & 31u) * b;
-                put_field(words, level_base[l] + (size_t)(p >> 5) * b + (phase >> 5), phase & 31u, chunk, b);
+                put_field(words, level_base[l] + (size_t)(p >> 5) * b + ((k * b) >> 5), (k * b) & 31u, chunk, b);
                 break;
             }
-            block = level_base[l] + (size_t)(p >> 6) * (2u * b + 3u);
-            j = p & 63u;
-            if (j < 32u) {
-                put_field(words, block + ((j * b) >> 5), (j * b) & 31u, chunk, b);
-                cont_word = block + b;
-                cont_bit = j;
-            } else {
-                if (j == 32u) words[block + b + 1] = ones[l];
-                put_field(words, block + b + 3u + (((j - 32u) * b) >> 5), ((j - 32u) * b) & 31u, chunk, b);
-                cont_word = block + b + 2u;
-                cont_bit = j - 32u;
-            }
+            block = level_base[l] + (size_t)(p >> 7) * (4u * b + 5u);
+            if ((p & 127u) == 64u) words[block + dv_dac_rank_word(b)] = ones[l];
+            put_field(words, block + dv_dac_quarter_chunks(b, q) + ((k * b) >> 5), (k * b) & 31u, chunk, b);
             /* shift + b < 32 here: only the last level may reach bit 32 */
             if ((v >> (shift + b)) == 0) break;
-            words[cont_word] |= 1u << cont_bit;
+            words[block + dv_dac_quarter_cont(b, q)] |= 1u << k;
             ones[l]++;
             shift += b;
         }
     }
-    /* a last block that ends before its entry 32 still needs R: the level's whole count */
+    /* a last block that ends before its entry 64 still needs R: the level's whole count */
     for (l = 0; l + 1 < levels; l++) {
         uint64_t rest = plan->counts[l] % DV_DAC_BLOCK_ENTRIES;
-        if (rest >= 1 && rest <= 32) {
-            size_t block = level_base[l] + (size_t)(plan->counts[l] / DV_DAC_BLOCK_ENTRIES) * (2u * plan->widths[l] + 3u);
-            words[block + plan->widths[l] + 1] = ones[l];
-        }
+        unsigned b = plan->widths[l];
+        if (rest >= 1 && rest <= 64)
+            words[level_base[l] + (size_t)(plan->counts[l] / DV_DAC_BLOCK_ENTRIES) * (4u * b + 5u) + dv_dac_rank_word(b)] =
+                ones[l];
     }
     return DACVOX_OK;
 }

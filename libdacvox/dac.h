@@ -11,20 +11,23 @@
  *   - words[base - 1], [base - 2], [base - 3] repeat the descriptor's count and widths, so
  *     the structure describes itself and the validator can check a descriptor against it;
  *   - the table is stored backwards: words[base - 3 - l] = offset of level l from base (l >= 1);
- *   - a non-last level is a run of 64-entry blocks of 2b+3 words:
- *       [ chunks of entries 0..31: b words ][ C0 ][ R ][ C1 ][ chunks of entries 32..63: b words ]
- *     C0/C1 are the continuation bits of entries 0..31 / 32..63 (entry j at bit j mod 32),
- *     R is the number of set continuation bits in this level before entry 32 of the block
- *     (clipped to the level's end). So an entry's chunk, its continuation bit and the rank
- *     base for the next level lie within b+3 consecutive words. The last block is cut short:
- *     its first half keeps all b words, its second half only the words it uses.
+ *   - a non-last level is a run of 128-entry blocks of 4b+5 words, four quarters of 32
+ *     entries around one rank word:
+ *       [ Q0: b ][ C0 ][ Q1: b ][ C1 ][ R ][ C2 ][ Q2: b ][ C3 ][ Q3: b ]
+ *     Qq holds the b-bit chunks of entries 32q..32q+31 (entry k of the quarter at bit k*b),
+ *     Cq their continuation bits (entry k at bit k), R the number of set continuation bits
+ *     of this level before entry 64 of the block (clipped to the level's end). A chunk sits
+ *     next to its continuation word, and R next to both inner continuation words, so one
+ *     access reads within 2b+4 consecutive words. The last block is cut short: the words up
+ *     to C2 always exist, then only what its entries use (Q2, then C3 and Q3).
  *   - the last level is a plain packed array (entry p at bit p*b), no continuation bits.
  * A one-level DAC is therefore exactly a plain fixed-width array: "plain" is a plan, not a
  * second format, and the same reader reads both.
  *
- * Reads per access, worst case: level 0 non-last costs the continuation word, one or two
- * chunk words and, only if the entry continues, R; each further level one table word more.
- * See dv_dac_plan.reads for the expected count of a given sequence.
+ * Reads per access and level: the continuation word and one or two chunk words; only if the
+ * entry continues, R and (outer quarters Q0, Q3) the inner continuation word; on a level
+ * after the first, one table word more. Worst case: 5 words on level 0, 6 on a middle level,
+ * 3 on the last (2 for a one-level plain array); dv_dac_plan.reads gives the expected count.
  *
  * Nothing here allocates. The reader is written in the common subset of C99 and GLSL 4.30.
  */
@@ -41,7 +44,7 @@ extern "C" {
 #endif
 
 #define DV_DAC_MAX_LEVELS 8
-#define DV_DAC_BLOCK_ENTRIES 64u
+#define DV_DAC_BLOCK_ENTRIES 128u
 /* Words before level 0 besides the offset table: count, widths_lo, widths_hi. */
 #define DV_DAC_HEADER_WORDS 3u
 /* Descriptor size when stored as words (dv_dac_desc_to_words). */
@@ -144,6 +147,11 @@ dacvox_status dv_dac_validate(const uint32_t *words, size_t total_words, dv_dac_
 uint64_t dv_dac_level_words(uint64_t m, unsigned b, int last);
 /* Words before level 0 (self-description and offset table) of a structure of `levels` levels. */
 uint64_t dv_dac_prefix_words(unsigned levels);
+/* Word offsets, inside a block of width b, of quarter q's chunks, of its continuation word,
+ * and of the rank word R. */
+uint32_t dv_dac_quarter_chunks(unsigned b, unsigned q);
+uint32_t dv_dac_quarter_cont(unsigned b, unsigned q);
+uint32_t dv_dac_rank_word(unsigned b);
 
 #ifdef __cplusplus
 }

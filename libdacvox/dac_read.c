@@ -25,26 +25,32 @@ uint32_t dv_dac_get(const uint32_t *words, dv_dac_desc desc, uint32_t i)
     for (level = 0u; level < 8u && b != 0u; level++) {
         uint32_t next_b = dv_dac_desc_width(desc, level + 1u);
         if (level > 0u) level_base = desc.base + words[desc.base - 3u - level];
+        uint32_t k = p & 31u; /* entry within its quarter of 32 */
         if (next_b == 0u) { /* last level: plain packed array */
-            uint32_t phase = (p & 31u) * b;
-            value = value | (read_field(words, level_base + (p >> 5) * b + (phase >> 5), phase & 31u, b) << shift);
+            value = value | (read_field(words, level_base + (p >> 5) * b + ((k * b) >> 5), (k * b) & 31u, b) << shift);
             break;
         }
         {
-            /* block = [b words: chunks 0..31][C0][R][C1][b words: chunks 32..63] */
-            uint32_t block = level_base + (p >> 6) * (2u * b + 3u);
-            uint32_t half = (p >> 5) & 1u;
-            uint32_t k = p & 31u;
-            uint32_t cont = words[block + b + 2u * half];
-            uint32_t chunks = block + half * (b + 3u);
+            /* block = [Q0: b][C0][Q1: b][C1][R][C2][Q2: b][C3][Q3: b], 4b+5 words */
+            uint32_t block = level_base + (p >> 7) * (4u * b + 5u);
+            uint32_t q = (p >> 5) & 3u;
+            uint32_t half = q >> 1;
+            uint32_t chunks = block + q * b + q + 2u * half;
+            uint32_t cont = words[block + (q + 1u - half) * b + q + half];
             uint32_t rank_mid;
             value = value | (read_field(words, chunks + ((k * b) >> 5), (k * b) & 31u, b) << shift);
             if (((cont >> k) & 1u) == 0u) break;
-            rank_mid = words[block + b + 1u];
-            /* R counts the set bits before entry 32: step back over C0's bits k..31, or
-             * forward over C1's bits 0..k-1 */
-            if (half == 0u) p = rank_mid - dv_popcount32(cont >> k);
-            else p = rank_mid + dv_popcount32(cont & ((1u << k) - 1u));
+            /* R counts the set bits before entry 64: from Q0/Q1 step back over the quarter's
+             * bits k..31 (and, from Q0, all of C1); from Q2/Q3 forward over its bits below k
+             * (and, from Q3, all of C2) */
+            rank_mid = words[block + 2u * b + 2u];
+            if (half == 0u) {
+                p = rank_mid - dv_popcount32(cont >> k);
+                if (q == 0u) p = p - dv_popcount32(words[block + 2u * b + 1u]);
+            } else {
+                p = rank_mid + dv_popcount32(cont & ((1u << k) - 1u));
+                if (q == 3u) p = p + dv_popcount32(words[block + 2u * b + 3u]);
+            }
         }
         shift = shift + b;
         b = next_b;

@@ -26,29 +26,43 @@ static size_t first_set_bit_word(const uint32_t *words, size_t w0, uint64_t from
 
 static uint32_t low_bits(uint64_t n) { return n >= 32 ? 0xFFFFFFFFu : (uint32_t)((1u << n) - 1u); }
 
-/* Checks the continuation words and rank words of a non-last level and counts its set bits. */
+/* Words of quarter q's chunks stored in a block holding e (1..128) entries: a short block
+ * keeps Q0 and Q1 whole, then only the words its entries use. */
+static uint64_t stored_chunk_words(uint64_t e, unsigned b, unsigned q)
+{
+    uint64_t after = e > 32u * q ? e - 32u * q : 0;
+    if (q < 2) return b;
+    if (after > 32) after = 32;
+    return (after * b + 31) / 32;
+}
+
+/* Checks the continuation and rank words of a non-last level, and the unused chunk bits of
+ * its short last block, and counts its set continuation bits. */
 static dacvox_status check_blocks(const uint32_t *words, size_t level_base, uint64_t m, unsigned b, unsigned level,
                                   uint64_t *ones_out, dacvox_error *err)
 {
     uint64_t blocks = (m + DV_DAC_BLOCK_ENTRIES - 1) / DV_DAC_BLOCK_ENTRIES, blk, ones = 0;
     for (blk = 0; blk < blocks; blk++) {
-        size_t block = level_base + (size_t)blk * (2u * b + 3u);
-        uint64_t e = m - blk * DV_DAC_BLOCK_ENTRIES; /* entries in this block */
-        uint32_t c0 = words[block + b], rank_mid = words[block + b + 1], c1 = words[block + b + 2];
-        uint32_t valid0 = low_bits(e), valid1 = e > 32 ? low_bits(e - 32) : 0u;
-        size_t w;
-        if ((c0 & ~valid0) || (c1 & ~valid1))
-            return INVALID_AT(block + b + ((c0 & ~valid0) ? 0u : 2u),
-                              "level %u: continuation bit set past the level's last entry (block %llu)", level,
-                              (unsigned long long)blk);
-        ones += dv_popcount32(c0);
-        if (rank_mid != ones)
-            return INVALID_AT(block + b + 1, "level %u: rank word holds %lu, its bits count %llu", level,
-                              (unsigned long)rank_mid, (unsigned long long)ones);
-        ones += dv_popcount32(c1);
-        if (e < DV_DAC_BLOCK_ENTRIES) { /* the short last block: unused chunk slots are zero */
-            w = e < 32 ? first_set_bit_word(words, block, e * b, 32u * b)
-                       : first_set_bit_word(words, block + b + 3u, (e - 32) * b, ((e - 32) * b + 31) / 32 * 32);
+        size_t block = level_base + (size_t)blk * (4u * b + 5u);
+        uint64_t e = m - blk * DV_DAC_BLOCK_ENTRIES;
+        unsigned q;
+        if (e > DV_DAC_BLOCK_ENTRIES) e = DV_DAC_BLOCK_ENTRIES;
+        for (q = 0; q < 4; q++) {
+            uint64_t present = e > 32u * q ? e - 32u * q : 0; /* entries of quarter q */
+            size_t cont_at = block + dv_dac_quarter_cont(b, q), w;
+            if (present > 32) present = 32;
+            if (q == 2 && words[block + dv_dac_rank_word(b)] != ones)
+                return INVALID_AT(block + dv_dac_rank_word(b), "level %u: rank word holds %lu, its bits count %llu",
+                                  level, (unsigned long)words[block + dv_dac_rank_word(b)], (unsigned long long)ones);
+            if (q < 3 || e > 96) { /* C3 exists only when Q3 holds entries */
+                uint32_t cont = words[cont_at];
+                if (cont & ~low_bits(present))
+                    return INVALID_AT(cont_at, "level %u: continuation bit set past the level's last entry "
+                                               "(block %llu)", level, (unsigned long long)blk);
+                ones += dv_popcount32(cont);
+            }
+            w = first_set_bit_word(words, block + dv_dac_quarter_chunks(b, q), present * b,
+                                   stored_chunk_words(e, b, q) * 32);
             if (w != SIZE_MAX)
                 return INVALID_AT(w, "level %u: unused chunk bits are not zero (block %llu)", level,
                                   (unsigned long long)blk);

@@ -55,6 +55,7 @@ static void round_trip(const uint32_t *v, size_t n, const dv_dac_plan *plan, siz
     uint32_t maxv = 0, words4[DV_DAC_DESC_WORDS];
     dv_dac_desc d, d0;
     dacvox_error e;
+    int failures = tu_failures;
     for (i = 0; i < cap; i++) buf[i] = CANARY;
     CHECK_STATUS(dv_dac_serialize(v, n, plan, buf, cap, pos, &d, &e), DACVOX_OK);
     for (i = 0; i < pos; i++) CHECK(buf[i] == CANARY);
@@ -64,6 +65,15 @@ static void round_trip(const uint32_t *v, size_t n, const dv_dac_plan *plan, siz
     dv_dac_desc_to_words(d, words4);
     d0 = dv_dac_desc_from_words(words4);
     CHECK(!memcmp(&d0, &d, sizeof d));
+    /* validate first: a writer bug then fails here instead of sending the reader astray */
+    CHECK_STATUS(dv_dac_validate(buf, cap, d, DV_DAC_NO_BOUND, &first, &extent, &e), DACVOX_OK);
+    if (tu_failures != failures) {
+        fprintf(stderr, "%s n=%zu: %s\n", what, n, e.message);
+        free(exact);
+        free(buf);
+        return;
+    }
+    CHECK(first == pos && extent == plan->words);
     for (i = 0; i < n; i++) {
         uint32_t got = dv_dac_get(buf, d, (uint32_t)i);
         if (got != v[i]) {
@@ -72,8 +82,6 @@ static void round_trip(const uint32_t *v, size_t n, const dv_dac_plan *plan, siz
         }
         if (v[i] > maxv) maxv = v[i];
     }
-    CHECK_STATUS(dv_dac_validate(buf, cap, d, DV_DAC_NO_BOUND, &first, &extent, &e), DACVOX_OK);
-    CHECK(first == pos && extent == plan->words);
     if (n) {
         CHECK_STATUS(dv_dac_validate(buf, cap, d, (uint64_t)maxv + 1, NULL, NULL, &e), DACVOX_OK);
         CHECK_STATUS(dv_dac_validate(buf, cap, d, maxv, NULL, NULL, &e), DACVOX_ERROR_INVALID_BLOB);
@@ -81,7 +89,7 @@ static void round_trip(const uint32_t *v, size_t n, const dv_dac_plan *plan, siz
 
     CHECK_STATUS(dv_dac_serialize(v, n, plan, exact, (size_t)plan->words, 0, &d, &e), DACVOX_OK);
     CHECK_STATUS(dv_dac_validate(exact, (size_t)plan->words, d, DV_DAC_NO_BOUND, NULL, NULL, &e), DACVOX_OK);
-    for (i = 0; i < n; i++)
+    for (i = 0; i < n && tu_failures == failures; i++)
         if (dv_dac_get(exact, d, (uint32_t)i) != v[i]) {
             CHECK_MSG(0, "%s exact buffer n=%zu: value %zu differs", what, n, i);
             break;

@@ -10,19 +10,20 @@
 #include <string.h>
 
 /* Words of one level from the layout rules in docs/DAC.md: the last level is m*b packed bits;
- * the others are 64-entry blocks [32 chunks][C0][R][C1][32 chunks] of 2b+3 words, the last
- * block keeping its first half whole and only the words its second half uses. */
+ * the others are 128-entry blocks [Q0][C0][Q1][C1][R][C2][Q2][C3][Q3] (quarters of b words)
+ * whose last one keeps every word up to C2, then the words of Q2, C3 and Q3 it uses. */
 static uint64_t ref_level_words(uint64_t m, unsigned b, int last)
 {
     uint64_t words = 0;
     if (last) return (m * b + 31) / 32;
-    while (m >= 64) {
-        words += 2 * b + 3;
-        m -= 64;
+    while (m >= 128) {
+        words += 4 * b + 5; /* 4 quarters, 4 continuation words, R */
+        m -= 128;
     }
     if (m > 0) {
-        words += b + 3;
-        if (m > 32) words += ((m - 32) * b + 31) / 32;
+        words += b + 1 + b + 1 + 1 + 1; /* Q0 C0 Q1 C1 R C2 */
+        if (m > 64) words += ((m > 96 ? 32 : m - 64) * b + 31) / 32;
+        if (m > 96) words += 1 + ((m - 96) * b + 31) / 32; /* C3 and Q3 */
     }
     return words;
 }

@@ -72,11 +72,14 @@ static void classify(const built *b, unsigned char *kind)
         unsigned w = b->plan.widths[l];
         uint64_t m = b->plan.counts[l], blk;
         if (l + 1 < levels) {
-            for (blk = 0; blk * 64 < m; blk++) {
-                size_t block = level_base + (size_t)blk * (2 * w + 3);
+            /* block: [Q0: w][C0][Q1: w][C1][R][C2][Q2: w][C3][Q3: w] */
+            for (blk = 0; blk * 128 < m; blk++) {
+                size_t block = level_base + (size_t)blk * (4 * w + 5);
                 kind[block + w] = 3;
-                kind[block + w + 1] = 2;
-                kind[block + w + 2] = 3;
+                kind[block + 2 * w + 1] = 3;
+                kind[block + 2 * w + 2] = 2;
+                kind[block + 2 * w + 3] = 3;
+                if (m - blk * 128 > 96) kind[block + 3 * w + 4] = 3;
             }
         }
         level_base += (size_t)dv_dac_level_words(m, w, l + 1 == levels);
