@@ -44,7 +44,7 @@ dacvox_status dv_vox_bytes(dv_vox_cursor *c, const char *what, size_t n, const u
 
 dacvox_status dv_vox_u32(dv_vox_cursor *c, const char *what, uint32_t *v)
 {
-    const uint8_t *p;
+    const uint8_t *p = NULL;
     dacvox_status s = dv_vox_bytes(c, what, 4, &p);
     if (s == DACVOX_OK) *v = dv_load_le32(p);
     return s;
