@@ -36,6 +36,7 @@ static dacvox_status dv_vox_short(const dv_vox_cursor *c, const char *what, size
 
 dacvox_status dv_vox_bytes(dv_vox_cursor *c, const char *what, size_t n, const uint8_t **p)
 {
+    *p = NULL; /* outputs are always set, so no caller reads an indeterminate value */
     if (c->end - c->pos < n) return dv_vox_short(c, what, n);
     *p = c->data + c->pos;
     c->pos += n;
@@ -44,16 +45,17 @@ dacvox_status dv_vox_bytes(dv_vox_cursor *c, const char *what, size_t n, const u
 
 dacvox_status dv_vox_u32(dv_vox_cursor *c, const char *what, uint32_t *v)
 {
-    const uint8_t *p = NULL;
+    const uint8_t *p;
     dacvox_status s = dv_vox_bytes(c, what, 4, &p);
-    if (s == DACVOX_OK) *v = dv_load_le32(p);
+    *v = s == DACVOX_OK ? dv_load_le32(p) : 0;
     return s;
 }
 
 dacvox_status dv_vox_i32(dv_vox_cursor *c, const char *what, int32_t *v)
 {
-    uint32_t u;
+    uint32_t u = 0;
     dacvox_status s = dv_vox_u32(c, what, &u);
+    *v = 0;
     /* two's complement without relying on the implementation-defined conversion */
     if (s == DACVOX_OK) *v = u <= 0x7fffffffu ? (int32_t)u : -(int32_t)(0xffffffffu - u) - 1;
     return s;
@@ -63,7 +65,9 @@ dacvox_status dv_vox_count(dv_vox_cursor *c, const char *what, size_t min_item_b
 {
     size_t at = c->pos;
     int32_t v;
-    dacvox_status s = dv_vox_i32(c, what, &v);
+    dacvox_status s;
+    *n = 0;
+    s = dv_vox_i32(c, what, &v);
     if (s != DACVOX_OK) return s;
     if (v < 0) return dv_vox_fail(c, DACVOX_ERROR_MALFORMED, at, "%s is negative (%ld)", what, (long)v);
     if (min_item_bytes && (size_t)v > (c->end - c->pos) / min_item_bytes)

@@ -17,7 +17,7 @@ static dacvox_status dv_flat_oom(dacvox_error *err, uint64_t n)
 static int dv_place(const dacvox_instance *in, const dacvox_model *m, const dv_vox_cells *cells, dacvox_voxel *out)
 {
     int64_t base[3], lo = INT32_MIN, hi = INT32_MAX;
-    int axis[3], sign[3], r, k;
+    int axis[3] = {0, 1, 2}, sign[3] = {1, 1, 1}, r, k;
     size_t i;
     for (r = 0; r < 3; r++) {
         for (k = 0; k < 3; k++) {
