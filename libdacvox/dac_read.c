@@ -34,9 +34,9 @@ uint32_t dv_dac_get(const uint32_t *words, dv_dac_desc desc, uint32_t i)
             /* block = [Q0: b][C0][Q1: b][C1][R][C2][Q2: b][C3][Q3: b], 4b+5 words */
             uint32_t block = level_base + (p >> 7) * (4u * b + 5u);
             uint32_t q = (p >> 5) & 3u;
-            uint32_t half = q >> 1;
-            uint32_t chunks = block + q * b + q + 2u * half;
-            uint32_t cont = words[block + (q + 1u - half) * b + q + half];
+            uint32_t upper = q >> 1;
+            uint32_t chunks = block + q * b + q + 2u * upper;
+            uint32_t cont = words[block + (q + 1u - upper) * b + q + upper];
             uint32_t rank_mid;
             value = value | (read_field(words, chunks + ((k * b) >> 5), (k * b) & 31u, b) << shift);
             if (((cont >> k) & 1u) == 0u) break;
@@ -44,7 +44,7 @@ uint32_t dv_dac_get(const uint32_t *words, dv_dac_desc desc, uint32_t i)
              * bits k..31 (and, from Q0, all of C1); from Q2/Q3 forward over its bits below k
              * (and, from Q3, all of C2) */
             rank_mid = words[block + 2u * b + 2u];
-            if (half == 0u) {
+            if (upper == 0u) {
                 p = rank_mid - dv_popcount32(cont >> k);
                 if (q == 0u) p = p - dv_popcount32(words[block + 2u * b + 1u]);
             } else {

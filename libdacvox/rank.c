@@ -10,11 +10,14 @@
 #define WORDS_BEFORE_ANCHOR 7u
 #define MASK_WORDS (DV_RANK_GROUP_WORDS - 1u)
 
-uint64_t dv_rank_words(uint64_t n)
+/* Words of the groups alone; the two trailer words follow them. */
+static uint64_t group_words(uint64_t n)
 {
     uint64_t rest = n % DV_RANK_GROUP_NODES;
-    return DV_RANK_HEADER_WORDS + n / DV_RANK_GROUP_NODES * DV_RANK_GROUP_WORDS + (rest ? 1 + (rest + 2) / 3 : 0);
+    return n / DV_RANK_GROUP_NODES * DV_RANK_GROUP_WORDS + (rest ? 1 + (rest + 2) / 3 : 0);
 }
+
+uint64_t dv_rank_words(uint64_t n) { return group_words(n) + DV_RANK_TRAILER_WORDS; }
 
 void dv_rank_desc_to_words(dv_rank_desc desc, uint32_t out[DV_RANK_DESC_WORDS])
 {
@@ -90,7 +93,6 @@ dacvox_status dv_rank_serialize(const uint8_t *masks, size_t n, uint32_t *words,
                         "%llu words needed at word %llu, buffer holds %llu", (unsigned long long)size,
                         (unsigned long long)pos, (unsigned long long)capacity);
 
-    pos += DV_RANK_HEADER_WORDS; /* pos is now the first group */
     for (first = 0; first < n; first += DV_RANK_GROUP_NODES) {
         size_t rest = n - first;
         unsigned used = (unsigned)((rest >= DV_RANK_GROUP_NODES ? DV_RANK_GROUP_NODES : rest) + 2) / 3, q;
@@ -110,8 +112,8 @@ dacvox_status dv_rank_serialize(const uint8_t *masks, size_t n, uint32_t *words,
     desc->base = (uint32_t)pos;
     desc->count = (uint32_t)n;
     desc->ones = ones;
-    words[pos - 2] = desc->count;
-    words[pos - 1] = desc->ones;
+    words[pos + (size_t)group_words(n)] = desc->count;
+    words[pos + (size_t)group_words(n) + 1] = desc->ones;
     return DACVOX_OK;
 }
 
@@ -145,17 +147,19 @@ dacvox_status dv_rank_validate(const uint32_t *words, size_t total_words, dv_ran
 {
     uint64_t limit = total_words < GPU_WORD_LIMIT ? total_words : GPU_WORD_LIMIT;
     uint64_t size = dv_rank_words(desc.count), ones = 0, first;
+    size_t trailer;
     if (!words && total_words)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "rank", DACVOX_NO_OFFSET, "NULL buffer");
-    if (desc.base < DV_RANK_HEADER_WORDS || (uint64_t)desc.base - DV_RANK_HEADER_WORDS + size > limit)
+    if ((uint64_t)desc.base + size > limit)
         return dv_error(err, DACVOX_ERROR_INVALID_BLOB, "rank", DACVOX_NO_OFFSET,
                         "directory of %lu nodes (%llu words, groups at word %lu) does not fit the buffer's usable "
                         "%llu words", (unsigned long)desc.count, (unsigned long long)size, (unsigned long)desc.base,
                         (unsigned long long)limit);
-    if (words[desc.base - 2] != desc.count || words[desc.base - 1] != desc.ones)
-        return INVALID_AT(desc.base - 2, "descriptor (%lu nodes, %lu set bits) differs from the directory's (%lu, %lu)",
-                          (unsigned long)desc.count, (unsigned long)desc.ones, (unsigned long)words[desc.base - 2],
-                          (unsigned long)words[desc.base - 1]);
+    trailer = desc.base + (size_t)group_words(desc.count);
+    if (words[trailer] != desc.count || words[trailer + 1] != desc.ones)
+        return INVALID_AT(trailer, "descriptor (%lu nodes, %lu set bits) differs from the directory's (%lu, %lu)",
+                          (unsigned long)desc.count, (unsigned long)desc.ones, (unsigned long)words[trailer],
+                          (unsigned long)words[trailer + 1]);
     for (first = 0; first < desc.count; first += DV_RANK_GROUP_NODES) {
         uint64_t rest = desc.count - first;
         unsigned nodes = (unsigned)(rest >= DV_RANK_GROUP_NODES ? DV_RANK_GROUP_NODES : rest);

@@ -54,9 +54,9 @@ static void check_directory(const uint8_t *m, size_t n, size_t pos, int every_bi
     CHECK_STATUS(dv_rank_serialize(m, n, buf, pos + size, pos, &d, &e), DACVOX_OK);
     for (i = 0; i < pos; i++) CHECK(buf[i] == CANARY);
     for (i = pos + size; i < cap; i++) CHECK(buf[i] == CANARY);
-    CHECK(d.base == pos + 2 && d.count == n);
-    /* size bounds derived from the layout: 2 header words, then at least the mask bytes and
-     * at most 16 words per 45 nodes */
+    CHECK(d.base == pos && d.count == n);
+    /* size bounds derived from the layout: at least the mask bytes and at most 16 words per
+     * 45 nodes, then 2 trailer words */
     CHECK((size - 2) * 4 >= n && size - 2 <= (n + 44) / 45 * 16);
     for (i = 0; i < n; i++) {
         uint32_t mask, base;
@@ -204,9 +204,9 @@ static void test_corruption(void)
         fd.base = tu_rng_below(&r, 8);
         fd.count = tu_rng_below(&r, 100);
         fd.ones = tu_rng_below(&r, 2) ? 0 : tu_rng_below(&r, 300);
-        if (fd.base >= 2 && fd.base <= len && tu_rng_below(&r, 4)) { /* reach the deeper checks */
-            junk[fd.base - 2] = fd.count;
-            junk[fd.base - 1] = fd.ones;
+        if (fd.base + dv_rank_words(fd.count) <= len && tu_rng_below(&r, 4)) { /* reach the deeper checks */
+            junk[fd.base + dv_rank_words(fd.count) - 2] = fd.count;
+            junk[fd.base + dv_rank_words(fd.count) - 1] = fd.ones;
         }
         if (dv_rank_validate(junk, len, fd, &e) == DACVOX_OK) {
             read_all(junk, fd);
