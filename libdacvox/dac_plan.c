@@ -110,8 +110,9 @@ static void plan_fill(const dv_dac_histogram *hist, const uint8_t *widths, unsig
         plan->cost += level_cost(beyond, shift, b, last, lambda);
         /* chunk word(s), continuation word, offset-table word past level 0 */
         reads += (double)m * (1.0 + straddle_fraction(b) + (last ? 0.0 : 1.0) + (l > 0 ? 1.0 : 0.0));
-        /* R is read by the entries that continue, i.e. those stored in the next level */
-        if (l > 0) reads += (double)m;
+        /* an entry that continues (= one stored in the next level) also reads R and, from
+         * the outer quarters Q0/Q3 (half of them), the inner continuation word */
+        if (l > 0) reads += 1.5 * (double)m;
         shift += b;
     }
     plan->reads = hist->count ? reads / (double)hist->count : 0.0;

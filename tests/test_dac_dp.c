@@ -145,6 +145,31 @@ static void check_sequence(const uint32_t *v, size_t n, double lambda)
     }
 }
 
+/* Mean 32-bit reads per access over every index, counted from the layout: per level the
+ * continuation word (not on the last level) and the one or two words the chunk covers; if the
+ * entry continues, R and, from the outer quarters, the inner continuation word; past level 0
+ * one offset-table word. An entry's index in level l is the number of earlier values that
+ * reach level l. */
+static double counted_reads(const uint32_t *v, size_t n, const dv_dac_plan *p)
+{
+    uint64_t at[DV_DAC_MAX_LEVELS] = {0}, reads = 0;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        unsigned l, shift = 0;
+        for (l = 0; l < p->levels; l++) {
+            unsigned b = p->widths[l], k = (unsigned)(at[l] % 32), q = (unsigned)(at[l] / 32 % 4);
+            int last = l + 1 == p->levels;
+            int more = !last && (v[i] >> (shift + b)) != 0;
+            at[l]++;
+            reads += (l > 0) + (((k * b) % 32) + b > 32 ? 2 : 1) + !last;
+            if (more) reads += 1 + (q == 0 || q == 3);
+            if (!more) break;
+            shift += b;
+        }
+    }
+    return n ? (double)reads / (double)n : 0.0;
+}
+
 int main(void)
 {
     static const double lambdas[] = {0.0, 0.5, 3.0, 40.0};
@@ -182,8 +207,18 @@ int main(void)
         CHECK_STATUS(dv_dac_plan_optimal(&h, &opt, &p, &e), DACVOX_OK);
         CHECK_STATUS(dv_dac_plan_plain(&h, &plain, &e), DACVOX_OK);
         CHECK(p.levels > 1 && p.words < plain.words / 2);
-        /* expected reads: one word for an unstraddled plain level; more for the DAC */
+        /* expected reads: one word for an unstraddled plain level; more for the DAC; the
+         * plan's estimate (uniform phases) against the reads counted index by index */
         CHECK(plain.reads >= 1.0 && plain.reads < 2.0 && p.reads > plain.reads);
+        CHECK(fabs(counted_reads(v, 4000, &plain) - plain.reads) < 0.02 * plain.reads);
+        CHECK_MSG(fabs(counted_reads(v, 4000, &p) - p.reads) < 0.03 * p.reads, "reads: plan %.3f, counted %.3f",
+                  p.reads, counted_reads(v, 4000, &p));
+        for (i = 0; i < 4000; i++) v[i] = (uint32_t)(tu_rng_next(&r) >> 32) >> tu_rng_below(&r, 32);
+        dv_dac_histogram_build(v, 4000, &h);
+        opt.max_levels = 5;
+        CHECK_STATUS(dv_dac_plan_optimal(&h, &opt, &p, &e), DACVOX_OK);
+        CHECK_MSG(fabs(counted_reads(v, 4000, &p) - p.reads) < 0.03 * p.reads, "reads: plan %.3f, counted %.3f",
+                  p.reads, counted_reads(v, 4000, &p));
     }
     free(v);
     return tu_finish("test_dac_dp");
