@@ -169,30 +169,50 @@ DACVOX_API dacvox_status dacvox_scene_from_voxels(const dacvox_voxel *voxels, si
 /* MagicaVoxel's default palette (256 entries, entry c = colour of index c). */
 DACVOX_API const dacvox_rgba *dacvox_default_palette(void);
 
-/* ---- writing ---- */
+/* ---- writing ----
+ * The writer produces files that MagicaVoxel and this reader load with every voxel in its
+ * world cell. The extent (bounding box) is cut into cubes of max_model_side from its minimum
+ * corner; each non-empty cube becomes one model (SIZE = its voxels' bounding box, XYZI in
+ * input order), listed bottom-up (z, then y, then x), and placed by an nTRN translation
+ * t = min + floor(size / 2), which the reading formula maps back exactly for even and odd
+ * sizes. The scene graph (nTRN 0 -> nGRP 1 -> nTRN 2+2m -> nSHP 3+2m, one LAYR 0) is left out
+ * only for a single model that is already centred. Every int32 coordinate can be written.
+ * Memory: 4 bytes per voxel (the XYZI payloads, bucketed by model), tables proportional to
+ * the number of models, at most 2 MiB for the duplicate check and a 64 KiB output buffer;
+ * all of it is allocated before the first byte is written. */
 typedef struct dacvox_vox_write_options {
     size_t struct_size;                 /* sizeof(dacvox_vox_write_options) */
-    const dacvox_allocator *allocator;
-    uint32_t version;                   /* 150 (default) or 200 */
-    uint32_t max_model_side;            /* split into models of at most this side, default 256 */
+    const dacvox_allocator *allocator;  /* NULL: malloc/free */
+    uint32_t version;                   /* 150 (default) or 200; the file's header number */
+    uint32_t max_model_side;            /* 1..256: split into models of at most this side, default 256 */
 } dacvox_vox_write_options;
 
 DACVOX_API void dacvox_vox_write_options_defaults(dacvox_vox_write_options *options);
 
-/* Receives the bytes of a .vox as they are produced; return DACVOX_OK to continue. */
+/* Receives the bytes of a .vox as they are produced; return DACVOX_OK to continue. Any other
+ * status stops the writer, which returns it. */
 typedef dacvox_status (*dacvox_write_fn)(void *user, const void *data, size_t size);
 
-/* Writes voxels (world cells) as a .vox whose reader gives back exactly these cells and
- * colours: one model when the extent fits max_model_side, else several models placed by
- * nTRN translations. palette may be NULL (default palette). */
+/* Writes voxels (world cells, any order) as a .vox whose reader gives back exactly these
+ * cells and colours. palette may be NULL: no RGBA chunk, so readers use MagicaVoxel's default
+ * palette; otherwise palette[c] is written as the colour of index c (RGBA entry c - 1).
+ * options may be NULL (defaults). DACVOX_ERROR_INVALID_ARGUMENT for a voxel with c == 0, two
+ * voxels in one cell (the message names the cell), bad options or NULL pointers; all input is
+ * checked before the first call to write. DACVOX_ERROR_LIMIT when the file would exceed the
+ * format's 2 GiB (about 500 M voxels). */
 DACVOX_API dacvox_status dacvox_vox_write(const dacvox_voxel *voxels, size_t count, const dacvox_rgba *palette,
                                           const dacvox_vox_write_options *options, dacvox_write_fn write,
                                           void *user, dacvox_error *err);
-/* The same into a file, atomically (temporary file + rename; no partial file on failure). */
+/* The same into a file, atomically (temporary file next to path + rename): on any failure no
+ * file is left and an existing file at path is untouched. */
 DACVOX_API dacvox_status dacvox_vox_write_file(const char *path, const dacvox_voxel *voxels, size_t count,
                                                const dacvox_rgba *palette, const dacvox_vox_write_options *options,
                                                dacvox_error *err);
-/* Writes a scene's flattened voxels and palette (its materials too, as MATL chunks). */
+/* Writes a scene's flattened voxel stream (hidden instances as the scene was read) with its
+ * 256-entry palette and its materials as MATL chunks (index 0 as id 256, as MagicaVoxel
+ * numbers them): every stored property verbatim, then _type and the nonzero typed fields
+ * that no stored property gives. Models, instances and layers are not kept: the file has the
+ * writer's own models. A scene read with flatten = 0 has no voxels and writes an empty model. */
 DACVOX_API dacvox_status dacvox_vox_write_scene_file(const char *path, const dacvox_scene *scene,
                                                      const dacvox_vox_write_options *options, dacvox_error *err);
 
