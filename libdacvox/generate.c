@@ -273,3 +273,18 @@ dacvox_status dacvox_generate_voxels(const dacvox_generator *gen, dacvox_voxel *
     *count = sink.count;
     return DACVOX_OK;
 }
+
+dacvox_status dacvox_generate_scene(const dacvox_generator *gen, dacvox_scene **scene, dacvox_error *err)
+{
+    dacvox_rgba palette[256];
+    dacvox_voxel *voxels = NULL;
+    uint64_t count = 0;
+    dacvox_status s;
+    if (!scene) return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, NULL, DACVOX_NO_OFFSET, "NULL scene output");
+    *scene = NULL;
+    if ((s = dacvox_generator_palette(gen, palette, err)) != DACVOX_OK) return s;
+    if ((s = dacvox_generate_voxels(gen, &voxels, &count, err)) != DACVOX_OK) return s;
+    s = dacvox_scene_from_voxels(voxels, (size_t)count, palette, gen->allocator, scene, err);
+    dv_free(gen->allocator, voxels);
+    return s;
+}
