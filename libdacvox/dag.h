@@ -93,15 +93,16 @@ dacvox_status dv_dag_decode_voxels(const dv_dag *dag, const dacvox_allocator *a,
 
 /* Hash-consed store of the unique records of one level: record id -> its words, words -> id.
  * An inner node's record is { mask, child ids in mask-bit order }; a leaf's is its leaf_bytes
- * packed little-endian into words. The hash only picks the bucket; equality is exact. */
+ * packed little-endian into words. Records whose first words are equal must have equal lengths
+ * (true of both kinds). The hash only picks the bucket; equality is exact. */
 typedef struct dv_node_table {
     const dacvox_allocator *a;
-    uint32_t *words;         /* records, concatenated */
+    uint32_t *words;         /* per record: its id, then its words */
     size_t words_len, words_cap;
-    uint32_t *start;         /* [count + 1]: record i is words[start[i] .. start[i + 1]) */
+    uint32_t *start;         /* [count + 1]: record i is words[start[i] .. start[i + 1] - 1) */
     size_t start_cap;
     uint32_t count;
-    uint64_t *slots;         /* open addressing: 0 = free, else hash << 32 | (id + 1) */
+    uint64_t *slots;         /* open addressing: 0 = free, else hash << 32 | offset of the record */
     size_t slot_mask;        /* capacity - 1 (capacity a power of two, or 0 slots) */
 } dv_node_table;
 void dv_node_table_init(dv_node_table *t, const dacvox_allocator *a);
@@ -111,7 +112,7 @@ void dv_node_table_free(dv_node_table *t);
 dacvox_status dv_node_table_intern(dv_node_table *t, const uint32_t *key, uint32_t n, uint32_t *id);
 static inline const uint32_t *dv_node_table_record(const dv_node_table *t, uint32_t id, uint32_t *n)
 {
-    *n = t->start[id + 1] - t->start[id];
+    *n = t->start[id + 1] - 1 - t->start[id];
     return t->words + t->start[id];
 }
 

@@ -342,9 +342,172 @@ dacvox_status dv_build_box(dv_build *b, uint32_t top, const uint32_t lo[3], cons
     return box_node(b, top, 0, 0, 0, lo, hi, fill, has, id);
 }
 
+/* Builds the leaves of a run of sort keys, sorted by leaf, and feeds them to the reducer. A key
+ * is the cell's Morton code, with the palette index packed below it when both fit 64 bits
+ * (packed), else the index comes from cs. */
+static dacvox_status reduce_run(dv_build *b, dv_reducer *r, const uint64_t *k, const uint32_t *cs, size_t n, int packed)
+{
+    unsigned low = packed ? 8u : 0u;
+    uint32_t shift = 3 * b->leaf_log2, rec[DV_LEAF_MAX_WORDS];
+    uint64_t cell_mask = ((uint64_t)1 << shift) - 1;
+    size_t i;
+    if (packed && b->leaf_log2 == 1 && !b->dag->geometry_only) {
+        /* The default kind, 2^3 colour leaves: the leaf is one 64-bit word, byte = Morton cell. */
+        uint32_t *full = &b->full[(size_t)b->leaf_depth * 256];
+        for (i = 0; i < n;) {
+            uint64_t leaf = k[i] >> 11, bits = 0;
+            uint32_t lid, c;
+            dacvox_status s;
+            do {
+                uint32_t sh = (uint32_t)(k[i] >> 5) & 56u; /* 8 * cell */
+                bits = (bits & ~((uint64_t)0xFF << sh)) | (k[i] & 0xFFu) << sh;
+                i++;
+            } while (i < n && (k[i] >> 11) == leaf);
+            c = (uint32_t)(bits & 0xFFu);
+            if (c && bits == c * 0x0101010101010101ull && full[c] != DV_NONE) {
+                lid = full[c];
+            } else {
+                rec[0] = (uint32_t)bits;
+                rec[1] = (uint32_t)(bits >> 32);
+                s = leaf_id(b, rec, &lid);
+                if (s != DACVOX_OK) return s;
+            }
+            s = dv_reducer_add(r, leaf, lid);
+            if (s != DACVOX_OK) return s;
+        }
+        return DACVOX_OK;
+    }
+    for (i = 0; i < n;) {
+        uint64_t leaf = (k[i] >> low) >> shift;
+        uint32_t lid;
+        dacvox_status s;
+        memset(rec, 0, b->leaf_words * sizeof(uint32_t));
+        do {
+            uint64_t code = k[i] >> low;
+            uint32_t c = packed ? (uint32_t)(k[i] & 0xFFu) : cs[i];
+            leaf_set(b, rec, (uint32_t)(code & cell_mask), c);
+            i++;
+        } while (i < n && ((k[i] >> low) >> shift) == leaf);
+        s = leaf_id(b, rec, &lid);
+        if (s == DACVOX_OK) s = dv_reducer_add(r, leaf, lid);
+        if (s != DACVOX_OK) return s;
+    }
+    return DACVOX_OK;
+}
+
 static int inside(const dacvox_voxel *v, const int64_t lo[3], const int64_t hi[3])
 {
     return v->x >= lo[0] && v->x <= hi[0] && v->y >= lo[1] && v->y <= hi[1] && v->z >= lo[2] && v->z <= hi[2];
+}
+
+static inline uint64_t voxel_code(const dacvox_voxel *v, const int64_t corner[3])
+{
+    return dv_morton_encode3((uint32_t)(v->x - corner[0]), (uint32_t)(v->y - corner[1]), (uint32_t)(v->z - corner[2]));
+}
+
+/* dv_morton_spread3 of 0..31. */
+static const uint16_t spread5[32] = {
+    0x0000, 0x0001, 0x0008, 0x0009, 0x0040, 0x0041, 0x0048, 0x0049, 0x0200, 0x0201, 0x0208,
+    0x0209, 0x0240, 0x0241, 0x0248, 0x0249, 0x1000, 0x1001, 0x1008, 0x1009, 0x1040, 0x1041,
+    0x1048, 0x1049, 0x1200, 0x1201, 0x1208, 0x1209, 0x1240, 0x1241, 0x1248, 0x1249};
+
+/* The bucket of a voxel: its code's bits [m, m + 11), with m = 3q + rem: the Morton code of the
+ * coordinates shifted right by q (at most 5 bits each below the top of the cube), shifted by rem.
+ * Cheaper than the whole code, and equal to code >> m, so buckets follow Morton order. */
+static inline size_t bucket_of(const dacvox_voxel *p, const int64_t corner[3], unsigned m)
+{
+    const unsigned q = m / 3, rem = m % 3;
+    uint32_t bits = spread5[((uint32_t)(p->x - corner[0]) >> q) & 31u] |
+                    (uint32_t)spread5[((uint32_t)(p->y - corner[1]) >> q) & 31u] << 1 |
+                    (uint32_t)spread5[((uint32_t)(p->z - corner[2]) >> q) & 31u] << 2;
+    return (bits >> rem) & ((1u << DV_RADIX_PARTITION_BITS) - 1u);
+}
+
+/* Below this many voxels one plain radix sort is as good as bucketing first. */
+#define DV_BUCKET_MIN_VOXELS 65536u
+
+/* Reduces the kept voxels (those of v[0, n) inside [keep_lo, keep_hi], a box in the cube at depth
+ * top whose minimum corner is corner; all valid) into the cube's node. Sorting is by leaf and
+ * stable, so cells of a leaf keep their input order and the last voxel of a cell wins. Large
+ * inputs go to buckets by the top bits of their code straight from the input (no second array
+ * of all keys), then each bucket is sorted in a small scratch and reduced while in cache. */
+static dacvox_status reduce_voxels(dv_build *b, uint32_t top, const int64_t corner[3], const int64_t keep_lo[3],
+                                   const int64_t keep_hi[3], const dacvox_voxel *v, size_t n, size_t kept, int *has,
+                                   uint32_t *id)
+{
+    const int packed = 3 * (b->levels - top) + 8 <= 64;
+    const unsigned low = packed ? 8u : 0u, lo = low + 3 * b->leaf_log2;
+    const uint64_t far = dv_morton_encode3((uint32_t)(keep_hi[0] - corner[0]), (uint32_t)(keep_hi[1] - corner[1]),
+                                           (uint32_t)(keep_hi[2] - corner[2]));
+    /* No code has a bit above far's highest: that coordinate's top bit is the highest there is. */
+    unsigned hi = low + dv_bit_width64(far);
+    int bucketed;
+    size_t nbuckets = (size_t)1 << DV_RADIX_PARTITION_BITS, at[(1u << DV_RADIX_PARTITION_BITS) + 1];
+    size_t i, d, scratch_n = kept;
+    unsigned mid;
+    uint64_t *keys = NULL, *scratch = NULL;
+    uint32_t *sat = NULL, *sat_scratch = NULL;
+    dv_reducer r;
+    dacvox_status s = DACVOX_OK;
+
+    if (hi < lo) hi = lo;
+    bucketed = kept >= DV_BUCKET_MIN_VOXELS && hi - lo > DV_RADIX_PARTITION_BITS;
+    mid = bucketed ? hi - DV_RADIX_PARTITION_BITS : hi;
+    memset(at, 0, sizeof at);
+    if (bucketed) {
+        for (i = 0; i < n; i++)
+            if (inside(&v[i], keep_lo, keep_hi)) at[bucket_of(&v[i], corner, mid - low) + 1]++;
+        for (d = 0, scratch_n = 0; d < nbuckets; d++) {
+            if (at[d + 1] > scratch_n) scratch_n = at[d + 1];
+            at[d + 1] += at[d];
+        }
+    }
+    keys = (uint64_t *)dv_alloc_array(b->a, kept, sizeof(uint64_t));
+    scratch = (uint64_t *)dv_alloc_array(b->a, scratch_n, sizeof(uint64_t));
+    if (!packed) {
+        sat = (uint32_t *)dv_alloc_array(b->a, kept, sizeof(uint32_t));
+        sat_scratch = (uint32_t *)dv_alloc_array(b->a, scratch_n, sizeof(uint32_t));
+    }
+    if (!keys || !scratch || (!packed && (!sat || !sat_scratch))) {
+        s = DACVOX_ERROR_OUT_OF_MEMORY;
+        goto done;
+    }
+    {
+        size_t next[(1u << DV_RADIX_PARTITION_BITS) + 1];
+        memcpy(next, at, sizeof next);
+        for (i = 0; i < n; i++) {
+            uint64_t code, key;
+            size_t to;
+            if (!inside(&v[i], keep_lo, keep_hi)) continue;
+            code = voxel_code(&v[i], corner);
+            key = packed ? code << 8 | v[i].c : code;
+            /* The same function as the histogram: every bucket gets exactly its count. */
+            to = next[bucketed ? bucket_of(&v[i], corner, mid - low) : 0]++;
+            keys[to] = key;
+            if (!packed) sat[to] = v[i].c;
+        }
+    }
+    if (!bucketed) at[1] = kept;
+    dv_reducer_begin(&r, b, top, b->leaf_depth);
+    for (d = 0; d < (bucketed ? nbuckets : 1) && s == DACVOX_OK; d++) {
+        size_t from = at[d], len = at[d + 1] - from;
+        uint32_t *bsat = sat ? sat + from : NULL;
+        int in_scratch;
+        if (!len) continue;
+        in_scratch = dv_radix_sort_u64(keys + from, scratch, bsat, sat_scratch, len, lo, mid);
+        s = reduce_run(b, &r, in_scratch ? scratch : keys + from, in_scratch ? sat_scratch : bsat, len, packed);
+    }
+    if (s == DACVOX_OK) s = dv_reducer_end(&r);
+    if (s == DACVOX_OK) {
+        *has = r.has_root;
+        *id = r.root;
+    }
+done:
+    dv_free(b->a, keys);
+    dv_free(b->a, scratch);
+    dv_free(b->a, sat);
+    dv_free(b->a, sat_scratch);
+    return s;
 }
 
 dacvox_status dv_build_sparse(dv_build *b, uint32_t top, const int64_t corner[3], const int64_t allow_lo[3],
@@ -352,15 +515,7 @@ dacvox_status dv_build_sparse(dv_build *b, uint32_t top, const int64_t corner[3]
                               const dacvox_voxel *voxels, size_t count, int *has, uint32_t *id,
                               dacvox_error *err)
 {
-    uint32_t side_log2 = b->levels - top, shift = 3 * b->leaf_log2, rec[DV_LEAF_MAX_WORDS];
-    /* Palette index packed below the code when it fits: one array to sort, not two. */
-    int packed = 3 * side_log2 + 8 <= 64;
-    unsigned low = packed ? 8u : 0u;
-    uint64_t *keys = NULL, *tmp = NULL, *k, cell_mask = ((uint64_t)1 << shift) - 1;
-    uint32_t *sat = NULL, *sat_tmp = NULL, *cs;
     size_t i, kept = 0;
-    dv_reducer r;
-    dacvox_status s = DACVOX_OK;
 
     *has = 0;
     for (i = 0; i < count; i++) {
@@ -378,66 +533,7 @@ dacvox_status dv_build_sparse(dv_build *b, uint32_t top, const int64_t corner[3]
         kept += inside(v, keep_lo, keep_hi);
     }
     if (kept == 0) return DACVOX_OK;
-
-    keys = (uint64_t *)dv_alloc_array(b->a, kept, sizeof(uint64_t));
-    tmp = (uint64_t *)dv_alloc_array(b->a, kept, sizeof(uint64_t));
-    if (!packed) {
-        sat = (uint32_t *)dv_alloc_array(b->a, kept, sizeof(uint32_t));
-        sat_tmp = (uint32_t *)dv_alloc_array(b->a, kept, sizeof(uint32_t));
-    }
-    if (!keys || !tmp || (!packed && (!sat || !sat_tmp))) {
-        s = DACVOX_ERROR_OUT_OF_MEMORY;
-        goto done;
-    }
-    for (i = 0, kept = 0; i < count; i++) {
-        const dacvox_voxel *v = &voxels[i];
-        uint64_t code;
-        if (!inside(v, keep_lo, keep_hi)) continue;
-        code = dv_morton_encode3((uint32_t)(v->x - corner[0]), (uint32_t)(v->y - corner[1]),
-                                 (uint32_t)(v->z - corner[2]));
-        if (packed) {
-            keys[kept] = code << 8 | v->c;
-        } else {
-            keys[kept] = code;
-            sat[kept] = v->c;
-        }
-        kept++;
-    }
-    /* Stable, and only by leaf: cells of a leaf stay in input order, so the last voxel wins. */
-    if (dv_radix_sort_u64(keys, tmp, sat, sat_tmp, kept, low + shift, low + 3 * side_log2)) {
-        k = tmp;
-        cs = sat_tmp;
-    } else {
-        k = keys;
-        cs = sat;
-    }
-
-    dv_reducer_begin(&r, b, top, b->leaf_depth);
-    for (i = 0; i < kept;) {
-        uint64_t leaf = (k[i] >> low) >> shift;
-        uint32_t lid;
-        memset(rec, 0, b->leaf_words * sizeof(uint32_t));
-        do {
-            uint64_t code = k[i] >> low;
-            uint32_t c = packed ? (uint32_t)(k[i] & 0xFFu) : cs[i];
-            leaf_set(b, rec, (uint32_t)(code & cell_mask), c);
-            i++;
-        } while (i < kept && ((k[i] >> low) >> shift) == leaf);
-        s = leaf_id(b, rec, &lid);
-        if (s == DACVOX_OK) s = dv_reducer_add(&r, leaf, lid);
-        if (s != DACVOX_OK) goto done;
-    }
-    s = dv_reducer_end(&r);
-    if (s == DACVOX_OK) {
-        *has = r.has_root;
-        *id = r.root;
-    }
-done:
-    dv_free(b->a, keys);
-    dv_free(b->a, tmp);
-    dv_free(b->a, sat);
-    dv_free(b->a, sat_tmp);
-    return s;
+    return reduce_voxels(b, top, corner, keep_lo, keep_hi, voxels, count, kept, has, id);
 }
 
 /* ---- the voxel-stream build ---- */
@@ -467,19 +563,27 @@ dacvox_status dacvox_dag_build_voxels(const dacvox_voxel *voxels, size_t count, 
         return DACVOX_OK;
     }
 
-    for (axis = 0; axis < 3; axis++) lo[axis] = INT64_MAX, hi[axis] = INT64_MIN;
-    for (i = 0; i < count; i++) {
-        const int32_t p[3] = {voxels[i].x, voxels[i].y, voxels[i].z};
-        if (voxels[i].c == 0) {
+    {
+        int32_t x0 = voxels[0].x, x1 = x0, y0 = voxels[0].y, y1 = y0, z0 = voxels[0].z, z1 = z0;
+        size_t zero = count;
+        for (i = 0; i < count; i++) {
+            const dacvox_voxel *v = &voxels[i];
+            x0 = v->x < x0 ? v->x : x0;
+            x1 = v->x > x1 ? v->x : x1;
+            y0 = v->y < y0 ? v->y : y0;
+            y1 = v->y > y1 ? v->y : y1;
+            z0 = v->z < z0 ? v->z : z0;
+            z1 = v->z > z1 ? v->z : z1;
+            if (v->c == 0 && zero == count) zero = i;
+        }
+        if (zero != count) {
             dacvox_dag_destroy(dag);
             return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "voxels", DACVOX_NO_OFFSET,
-                            "voxel %lu at (%ld, %ld, %ld) has palette index 0 (empty)", (unsigned long)i,
-                            (long)p[0], (long)p[1], (long)p[2]);
+                            "voxel %lu at (%ld, %ld, %ld) has palette index 0 (empty)", (unsigned long)zero,
+                            (long)voxels[zero].x, (long)voxels[zero].y, (long)voxels[zero].z);
         }
-        for (axis = 0; axis < 3; axis++) {
-            if (p[axis] < lo[axis]) lo[axis] = p[axis];
-            if (p[axis] > hi[axis]) hi[axis] = p[axis];
-        }
+        lo[0] = x0, lo[1] = y0, lo[2] = z0;
+        hi[0] = x1, hi[1] = y1, hi[2] = z1;
     }
     for (axis = 0; axis < 3; axis++) {
         uint64_t side = (uint64_t)(hi[axis] - lo[axis]) + 1;
@@ -495,7 +599,7 @@ dacvox_status dacvox_dag_build_voxels(const dacvox_voxel *voxels, size_t count, 
     dv_dag_set_levels(dag, largest);
 
     s = dv_build_init(&b, dag);
-    if (s == DACVOX_OK) s = dv_build_sparse(&b, 0, lo, lo, hi, lo, hi, voxels, count, &has, &root, err);
+    if (s == DACVOX_OK) s = reduce_voxels(&b, 0, lo, lo, hi, voxels, count, count, &has, &root);
     if (s == DACVOX_OK && !has) s = DACVOX_ERROR_INTERNAL;
     if (s == DACVOX_OK) s = dv_build_canonicalize(&b, root);
     if (s != DACVOX_OK) {

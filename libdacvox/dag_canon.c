@@ -14,7 +14,11 @@ static dacvox_status emit_level(dv_build *b, uint32_t d, const uint32_t *order, 
     const dv_node_table *t = &b->tables[d];
     uint64_t pointers = 0;
     uint32_t j, at = 0;
-    for (j = 0; j < n; j++) pointers += t->start[order[j] + 1] - t->start[order[j]] - 1;
+    for (j = 0; j < n; j++) {
+        uint32_t len;
+        (void)dv_node_table_record(t, order[j], &len);
+        pointers += len - 1;
+    }
     if (pointers > UINT32_MAX) {
         b->overflow = 1;
         return DACVOX_ERROR_LIMIT;

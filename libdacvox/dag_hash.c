@@ -1,11 +1,13 @@
 /* Exact dedup of DAG records: open-addressing hash table over a per-level record store. The
- * 32-bit hash picks the bucket and screens candidates; a match is always confirmed word by word. */
+ * 32-bit hash picks the bucket and screens candidates; a match is always confirmed word by word.
+ * A slot points straight at its record, whose id sits in the word before it, so a hit costs one
+ * dependent memory access after the slot. */
 #include "dag.h"
 
 #include <string.h>
 
 #define DV_TABLE_MIN_SLOTS 256u
-#define DV_TABLE_MAX_RECORDS (UINT32_MAX - 1u) /* ids are stored + 1 in a slot; DV_NONE stays free */
+#define DV_TABLE_MAX_RECORDS (UINT32_MAX - 1u) /* DV_NONE is never an id */
 
 static uint32_t hash_words(const uint32_t *w, uint32_t n)
 {
@@ -18,6 +20,15 @@ static uint32_t hash_words(const uint32_t *w, uint32_t n)
     h *= 0xC4CEB9FE1A85EC53ull;
     h ^= h >> 29;
     return (uint32_t)h;
+}
+
+/* Keys are short (at most 16 words): a plain loop beats a memcmp call. */
+static inline int same_words(const uint32_t *a, const uint32_t *b, uint32_t n)
+{
+    uint32_t i;
+    for (i = 0; i < n; i++)
+        if (a[i] != b[i]) return 0;
+    return 1;
 }
 
 void dv_node_table_init(dv_node_table *t, const dacvox_allocator *a)
@@ -74,9 +85,8 @@ static int grow_u32(const dacvox_allocator *a, uint32_t **p, size_t len, size_t 
 
 dacvox_status dv_node_table_intern(dv_node_table *t, const uint32_t *key, uint32_t n, uint32_t *id)
 {
-    uint32_t h = hash_words(key, n);
-    size_t at;
-    uint32_t rid;
+    uint32_t h = hash_words(key, n), rid;
+    size_t at, rec;
 
     if (!t->slots || (size_t)t->count + 1 > (t->slot_mask + 1) / 2) {
         /* Keep the load at most 1/2 so probes stay short. */
@@ -88,27 +98,30 @@ dacvox_status dv_node_table_intern(dv_node_table *t, const uint32_t *key, uint32
         uint64_t s = t->slots[at];
         if (!s) break;
         if ((uint32_t)(s >> 32) == h) {
-            uint32_t cand = (uint32_t)s - 1;
-            uint32_t len = t->start[cand + 1] - t->start[cand];
-            if (len == n && memcmp(t->words + t->start[cand], key, n * sizeof(uint32_t)) == 0) {
-                *id = cand;
+            /* Records with equal first words have equal lengths (an inner node's mask fixes its
+             * child count; leaves all have one length), so comparing n words stays inside. */
+            const uint32_t *cand = t->words + (uint32_t)s;
+            if (same_words(cand, key, n)) {
+                *id = cand[-1];
                 return DACVOX_OK;
             }
         }
         at = (at + 1) & t->slot_mask;
     }
 
-    if (t->count >= DV_TABLE_MAX_RECORDS || t->words_len + n > UINT32_MAX) return DACVOX_ERROR_LIMIT;
-    if (!grow_u32(t->a, &t->words, t->words_len, &t->words_cap, t->words_len + n) ||
+    if (t->count >= DV_TABLE_MAX_RECORDS || t->words_len + n + 1 >= UINT32_MAX) return DACVOX_ERROR_LIMIT;
+    if (!grow_u32(t->a, &t->words, t->words_len, &t->words_cap, t->words_len + n + 1) ||
         !grow_u32(t->a, &t->start, t->count ? (size_t)t->count + 1 : 0, &t->start_cap, (size_t)t->count + 2))
         return DACVOX_ERROR_OUT_OF_MEMORY;
     rid = t->count;
-    if (rid == 0) t->start[0] = 0;
-    memcpy(t->words + t->words_len, key, n * sizeof(uint32_t));
-    t->words_len += n;
-    t->start[rid + 1] = (uint32_t)t->words_len;
+    t->words[t->words_len] = rid;
+    rec = t->words_len + 1;
+    memcpy(t->words + rec, key, n * sizeof(uint32_t));
+    t->words_len = rec + n;
+    t->start[rid] = (uint32_t)rec;
+    t->start[rid + 1] = (uint32_t)(t->words_len + 1); /* where the next record will begin */
     t->count++;
-    t->slots[at] = ((uint64_t)h << 32) | ((uint64_t)rid + 1);
+    t->slots[at] = ((uint64_t)h << 32) | rec;
     *id = rid;
     return DACVOX_OK;
 }

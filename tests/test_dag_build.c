@@ -245,12 +245,33 @@ static int cmp_wide(const void *pa, const void *pb)
     return 0;
 }
 
+/* Cubes as runs of the sorted keys, compared by length then content. */
+static const wide_key *wide_runs_keys;
+typedef struct wide_run {
+    size_t start, len;
+} wide_run;
+
+static int cmp_run(const void *pa, const void *pb)
+{
+    const wide_run *a = (const wide_run *)pa, *b = (const wide_run *)pb;
+    size_t j;
+    if (a->len != b->len) return a->len < b->len ? -1 : 1;
+    for (j = 0; j < a->len; j++) {
+        const wide_key *x = &wide_runs_keys[a->start + j], *y = &wide_runs_keys[b->start + j];
+        int c = memcmp(x->rel, y->rel, sizeof x->rel);
+        if (c) return c;
+        if (x->c != y->c) return x->c < y->c ? -1 : 1;
+    }
+    return 0;
+}
+
 /* Distinct non-empty cubes of side 2^k among distinct voxels u[0, n) (relative to origin): each
  * cube's content is its sorted list of (relative cell, colour). */
 static uint32_t wide_distinct(const dacvox_voxel *u, size_t n, const int32_t origin[3], uint32_t k)
 {
     wide_key *w = (wide_key *)malloc(n * sizeof *w);
-    size_t i, j, *start = (size_t *)malloc((n + 1) * sizeof(size_t)), cubes = 0, a, b;
+    wide_run *runs = (wide_run *)malloc(n * sizeof *runs);
+    size_t i, cubes = 0;
     uint32_t distinct = 0;
     for (i = 0; i < n; i++) {
         const int64_t p[3] = {(int64_t)u[i].x - origin[0], (int64_t)u[i].y - origin[1], (int64_t)u[i].z - origin[2]};
@@ -263,24 +284,30 @@ static uint32_t wide_distinct(const dacvox_voxel *u, size_t n, const int32_t ori
         w[i].c = u[i].c;
     }
     qsort(w, n, sizeof *w, cmp_wide);
-    for (i = 0; i < n; i++)
-        if (i == 0 || memcmp(w[i].cube, w[i - 1].cube, sizeof w[i].cube)) start[cubes++] = i;
-    start[cubes] = n;
-    for (a = 0; a < cubes; a++) {
-        int seen = 0;
-        for (b = 0; b < a && !seen; b++) {
-            size_t la = start[a + 1] - start[a], lb = start[b + 1] - start[b];
-            if (la != lb) continue;
-            seen = 1;
-            for (j = 0; j < la && seen; j++)
-                seen = !memcmp(w[start[a] + j].rel, w[start[b] + j].rel, sizeof w[0].rel) &&
-                       w[start[a] + j].c == w[start[b] + j].c;
+    for (i = 0; i < n; i++) {
+        if (i == 0 || memcmp(w[i].cube, w[i - 1].cube, sizeof w[i].cube)) {
+            runs[cubes].start = i;
+            runs[cubes].len = 0;
+            cubes++;
         }
-        distinct += !seen;
+        runs[cubes - 1].len++;
     }
+    wide_runs_keys = w;
+    qsort(runs, cubes, sizeof *runs, cmp_run);
+    for (i = 0; i < cubes; i++) distinct += i == 0 || cmp_run(&runs[i - 1], &runs[i]) != 0;
     free(w);
-    free(start);
+    free(runs);
     return distinct;
+}
+
+/* Order by the 1024-brick (aligned on brick_lo) of (y, z), so a brick's voxels are contiguous. */
+static int32_t brick_lo[3];
+static int cmp_brick_yz(const void *pa, const void *pb)
+{
+    const dacvox_voxel *a = (const dacvox_voxel *)pa, *b = (const dacvox_voxel *)pb;
+    int64_t ka = ((int64_t)a->y - brick_lo[1]) / 1024 * 4096 + ((int64_t)a->z - brick_lo[2]) / 1024;
+    int64_t kb = ((int64_t)b->y - brick_lo[1]) / 1024 * 4096 + ((int64_t)b->z - brick_lo[2]) / 1024;
+    return ka < kb ? -1 : ka > kb ? 1 : 0;
 }
 
 static void wide_scenes(tu_rng *rng)
@@ -327,6 +354,98 @@ static void wide_scenes(tu_rng *rng)
         }
         free(u);
     }
+}
+
+/* Streams past the bucketing threshold: bucketed sort, packed (dense reference) and unpacked
+ * (L = 20: sparse reference, and equality with a brick build that never buckets). */
+static void big_streams(tu_rng *rng)
+{
+    size_t n = 0, i, un;
+    uint32_t x, y, z;
+    dacvox_voxel *v = (dacvox_voxel *)malloc(64 * 64 * 40 * 2 * sizeof *v), *u;
+    for (z = 0; z < 40; z++)
+        for (y = 0; y < 64; y++)
+            for (x = 0; x < 64; x++)
+                if (tu_rng_below(rng, 16) < 13 + (z < 20))
+                    v[n++] = vox((int32_t)x - 30, (int32_t)y + 5, (int32_t)z - 1000, (uint8_t)(1 + (x / 8 + y / 16 + z) % 4));
+    for (i = 0; i < 5000; i++) { /* repeats: the last one wins */
+        v[n] = v[tu_rng_below(rng, (uint32_t)n)];
+        v[n].c = (uint8_t)(1 + tu_rng_below(rng, 255));
+        n++;
+    }
+    CHECK(n > 2 * 65536);
+    check_scene("big dense stream", v, n, rng);
+
+    /* 100k voxels over 2^20 cells: clusters of a few patterns, far apart. */
+    n = 0;
+    v[n++] = vox(-(1 << 19), 0, 0, 1);
+    v[n++] = vox((1 << 19) - 1, 77, -5, 2);
+    while (n < 100000) {
+        int32_t cx = (int32_t)tu_rng_below(rng, (1u << 20) - 8) - (1 << 19), cy = (int32_t)tu_rng_below(rng, 1u << 16),
+                cz = (int32_t)tu_rng_below(rng, 1u << 12);
+        uint32_t pattern = tu_rng_below(rng, 4), c;
+        for (c = 0; c < 16; c++)
+            if ((pattern * 0x9E37u >> c) & 1u)
+                v[n++] = vox(cx + (int32_t)(c % 4), cy + (int32_t)(c / 4), cz, (uint8_t)(1 + pattern));
+    }
+    u = ref_unique_voxels(v, n, 0, &un);
+    for (i = 0; i < NCONFIGS; i++) {
+        const config *cf = &configs[i];
+        dacvox_dag *dag = build(v, n, cf), *bricks = NULL;
+        uint32_t d;
+        dacvox_build_options o;
+        dacvox_dag_builder *bd = NULL;
+        int32_t lo[3], hi[3];
+        if (!dag) continue;
+        CHECK(dag->levels == 20);
+        if (i < 2) { /* the reference is slow: two kinds suffice, bricks cover the rest */
+            size_t gn;
+            dacvox_voxel *g = ref_unique_voxels(v, n, cf->geometry_only, &gn);
+            for (d = 0; d <= dag->inner_levels; d++) {
+                uint32_t want = wide_distinct(g, gn, dag->origin, dag->levels - d);
+                uint32_t got = d == dag->inner_levels ? dag->leaf_count : dag->level[d].count;
+                CHECK_MSG(got == want, "wide stream leaf %u depth %u: %u nodes, reference %u", cf->leaf_side, d, got, want);
+            }
+            free(g);
+        }
+        CHECK_MSG(decoded_matches(dag, v, n), "wide stream leaf %u: decoded voxels", cf->leaf_side);
+        /* The same cells through 2^10-bricks of sparse voxels (each far below the threshold). */
+        CHECK(dacvox_dag_bbox(dag, lo, hi));
+        dacvox_build_options_defaults(&o);
+        o.leaf_side = cf->leaf_side;
+        o.geometry_only = cf->geometry_only;
+        CHECK_STATUS(dacvox_dag_builder_create(lo, hi, 1024, &o, &bd, NULL), DACVOX_OK);
+        if (bd) {
+            size_t a = 0, b;
+            /* u is sorted by x first: bricks of one x column of bricks are contiguous runs. */
+            while (a < un) {
+                int32_t bx = lo[0] + (u[a].x - lo[0]) / 1024 * 1024;
+                dacvox_voxel *col;
+                size_t m = 0, k;
+                for (b = a; b < un && u[b].x < bx + 1024; b++) {}
+                col = (dacvox_voxel *)malloc((b - a) * sizeof *col);
+                memcpy(col, u + a, (b - a) * sizeof *col);
+                memcpy(brick_lo, lo, sizeof brick_lo);
+                qsort(col, b - a, sizeof *col, cmp_brick_yz);
+                for (k = 0; k < b - a; k = m) {
+                    int32_t by = lo[1] + (col[k].y - lo[1]) / 1024 * 1024, bz = lo[2] + (col[k].z - lo[2]) / 1024 * 1024;
+                    for (m = k; m < b - a && lo[1] + (col[m].y - lo[1]) / 1024 * 1024 == by &&
+                                lo[2] + (col[m].z - lo[2]) / 1024 * 1024 == bz;
+                         m++) {}
+                    CHECK_STATUS(dacvox_dag_builder_add_sparse(bd, bx, by, bz, col + k, m - k, NULL), DACVOX_OK);
+                }
+                free(col);
+                a = b;
+            }
+            CHECK_STATUS(dacvox_dag_builder_finish(bd, &bricks, NULL), DACVOX_OK);
+            dacvox_dag_builder_destroy(bd);
+            CHECK_MSG(bricks && ref_same_dag(dag, bricks), "wide stream leaf %u: bricks differ", cf->leaf_side);
+            dacvox_dag_destroy(bricks);
+        }
+        dacvox_dag_destroy(dag);
+    }
+    free(u);
+    free(v);
 }
 
 static void limits_and_arguments(void)
@@ -428,6 +547,7 @@ int main(void)
     structured_scenes(&rng);
     random_scenes(&rng);
     wide_scenes(&rng);
+    big_streams(&rng);
     limits_and_arguments();
     queries();
     return tu_finish("test_dag_build");

@@ -35,10 +35,12 @@
  * Thread safety: a builder or a DAG under construction must be used by one thread at a time;
  * distinct builders and finished DAGs (read-only) may be used from any threads.
  */
+/* The umbrella header first, outside the guard: it includes this file back, so the declarations
+ * below are complete before the headers that use them (dacvox/blob.h), whichever comes first. */
+#include "dacvox/dacvox.h"
+
 #ifndef DACVOX_BUILD_H
 #define DACVOX_BUILD_H
-
-#include "dacvox/dacvox.h"
 
 #ifdef __cplusplus
 extern "C" {
