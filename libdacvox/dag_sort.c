@@ -4,7 +4,6 @@
 
 #include <string.h>
 
-/* At most 2^11 buckets per pass: the scatter targets stay cache- and TLB-friendly. */
 #define DV_RADIX_MAX_DIGIT_BITS DV_RADIX_PARTITION_BITS
 
 static void histogram(const uint64_t *src, size_t n, unsigned shift, uint64_t mask, size_t *count, size_t buckets)
@@ -69,29 +68,4 @@ int dv_radix_sort_u64(uint64_t *keys, uint64_t *tmp, uint32_t *sat, uint32_t *sa
         in_tmp = !in_tmp;
     }
     return in_tmp;
-}
-
-void dv_radix_partition_u64(const uint64_t *keys, uint64_t *out, const uint32_t *sat, uint32_t *sat_out, size_t n,
-                            unsigned lo_bit, unsigned hi_bit, size_t *bucket_start)
-{
-    unsigned width = hi_bit - lo_bit;
-    uint64_t mask = ((uint64_t)1 << width) - 1;
-    size_t buckets = (size_t)1 << width, i, sum = 0;
-    size_t at[1u << DV_RADIX_MAX_DIGIT_BITS];
-    histogram(keys, n, lo_bit, mask, at, buckets);
-    for (i = 0; i < buckets; i++) {
-        size_t c = at[i];
-        bucket_start[i] = at[i] = sum;
-        sum += c;
-    }
-    bucket_start[buckets] = n;
-    if (sat) {
-        for (i = 0; i < n; i++) {
-            size_t to = at[(keys[i] >> lo_bit) & mask]++;
-            out[to] = keys[i];
-            sat_out[to] = sat[i];
-        }
-    } else {
-        for (i = 0; i < n; i++) out[at[(keys[i] >> lo_bit) & mask]++] = keys[i];
-    }
 }

@@ -57,15 +57,8 @@ static inline void dv_morton_decode3(uint64_t code, uint32_t *x, uint32_t *y, ui
 int dv_radix_sort_u64(uint64_t *keys, uint64_t *tmp, uint32_t *sat, uint32_t *sat_tmp, size_t n,
                       unsigned lo_bit, unsigned hi_bit);
 
-/* Widest digit of one counting-sort pass (hi_bit - lo_bit of dv_radix_partition_u64). */
+/* Widest digit of one counting-sort pass: 2^11 buckets keep the scatter targets cache- and
+ * TLB-friendly. The voxel-stream build also buckets by one such digit before sorting. */
 #define DV_RADIX_PARTITION_BITS 11u
-
-/* One stable counting-sort pass of keys (and sat, may be NULL) into out (and sat_out) by bits
- * [lo_bit, hi_bit), hi_bit - lo_bit <= DV_RADIX_PARTITION_BITS: bucket d ends up in
- * out[bucket_start[d], bucket_start[d + 1]), bucket_start having 2^(hi_bit - lo_bit) + 1 entries.
- * Sorting the keys in memory by their top digit first, then each bucket while it is in cache,
- * touches RAM once instead of once per digit. */
-void dv_radix_partition_u64(const uint64_t *keys, uint64_t *out, const uint32_t *sat, uint32_t *sat_out, size_t n,
-                            unsigned lo_bit, unsigned hi_bit, size_t *bucket_start);
 
 #endif
