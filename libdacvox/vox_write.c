@@ -180,6 +180,26 @@ static void cube_of(const vw_job *j, const dacvox_voxel *v, uint32_t cube[3])
     cube[2] = (uint32_t)(((int64_t)v->z - j->bmin[2]) / j->side);
 }
 
+/* The previous voxel's cube: streams stay in one cube for many voxels, so the divisions
+ * and the lookup are skipped while a voxel lies in it. */
+typedef struct vw_cube_cache {
+    int64_t origin[3]; /* the cube's minimum corner, world cells */
+    uint32_t model;    /* VW_NO_MODEL: nothing cached */
+} vw_cube_cache;
+
+static int in_cached_cube(const vw_job *j, const vw_cube_cache *c, const dacvox_voxel *v)
+{
+    return c->model != VW_NO_MODEL && (uint64_t)((int64_t)v->x - c->origin[0]) < j->side &&
+           (uint64_t)((int64_t)v->y - c->origin[1]) < j->side && (uint64_t)((int64_t)v->z - c->origin[2]) < j->side;
+}
+
+static void cache_cube(const vw_job *j, vw_cube_cache *c, const uint32_t cube[3], uint32_t model)
+{
+    int k;
+    for (k = 0; k < 3; k++) c->origin[k] = j->bmin[k] + (int64_t)cube[k] * j->side;
+    c->model = model;
+}
+
 static size_t cube_hash(const uint32_t cube[3], size_t mask)
 {
     uint64_t h = cube[0] * 0x9E3779B97F4A7C15ull;
@@ -206,8 +226,8 @@ static dacvox_status collect_models(vw_job *j, dacvox_error *err)
 {
     uint64_t bound = grid_cubes(j);
     size_t cap = 16, mask, i;
-    uint32_t *table, last = VW_NO_MODEL;
-    uint32_t last_cube[3] = {0, 0, 0};
+    uint32_t *table;
+    vw_cube_cache cache;
     dv_vec models;
     dacvox_status s = DACVOX_OK;
 
@@ -218,16 +238,18 @@ static dacvox_status collect_models(vw_job *j, dacvox_error *err)
     if (!table) return dv_error(err, DACVOX_ERROR_OUT_OF_MEMORY, NULL, DACVOX_NO_OFFSET, "out of memory");
     memset(table, 0xFF, cap * sizeof *table);
     dv_vec_init(&models, sizeof(vw_model), j->a);
+    cache.model = VW_NO_MODEL;
 
     for (i = 0; i < j->count; i++) {
         const dacvox_voxel *v = &j->voxels[i];
         uint32_t cube[3], m;
         vw_model *md;
-        cube_of(j, v, cube);
-        if (last != VW_NO_MODEL && !memcmp(cube, last_cube, sizeof cube)) {
-            m = last;
+        if (in_cached_cube(j, &cache, v)) {
+            m = cache.model;
         } else {
-            size_t h = cube_hash(cube, mask);
+            size_t h;
+            cube_of(j, v, cube);
+            h = cube_hash(cube, mask);
             for (;;) {
                 m = table[h];
                 if (m == VW_NO_MODEL || !memcmp(((vw_model *)models.data)[m].cube, cube, sizeof cube)) break;
@@ -252,8 +274,7 @@ static dacvox_status collect_models(vw_job *j, dacvox_error *err)
                 }
                 table[h] = m;
             }
-            last = m;
-            memcpy(last_cube, cube, sizeof cube);
+            cache_cube(j, &cache, cube, m);
         }
         md = &((vw_model *)models.data)[m];
         md->count++;
@@ -284,11 +305,12 @@ static int compare_models(const void *pa, const void *pb)
 }
 
 /* Pass 2: the XYZI records of each model, contiguous, in input order. The models are sorted
- * by cube, so a voxel finds its model by binary search (skipped while the cube repeats). */
+ * by cube, so a voxel outside the cached cube finds its model by binary search. */
 static dacvox_status bucket_voxels(vw_job *j, dacvox_error *err)
 {
     size_t i, next = 0;
-    uint32_t m, last = VW_NO_MODEL;
+    uint32_t m;
+    vw_cube_cache cache;
     qsort(j->models, j->num_models, sizeof *j->models, compare_models);
     for (m = 0; m < j->num_models; m++) {
         j->models[m].start = next;
@@ -297,17 +319,18 @@ static dacvox_status bucket_voxels(vw_job *j, dacvox_error *err)
     }
     j->xyzi = (uint8_t *)dv_alloc_array(j->a, j->count, 4);
     if (!j->xyzi) return dv_error(err, DACVOX_ERROR_OUT_OF_MEMORY, NULL, DACVOX_NO_OFFSET, "out of memory");
+    cache.model = VW_NO_MODEL;
     for (i = 0; i < j->count; i++) {
         const dacvox_voxel *v = &j->voxels[i];
         vw_model key, *md;
         uint8_t *r;
-        cube_of(j, v, key.cube);
-        if (last == VW_NO_MODEL || compare_models(&key, &j->models[last]) != 0) {
+        if (!in_cached_cube(j, &cache, v)) {
+            cube_of(j, v, key.cube);
             md = (vw_model *)bsearch(&key, j->models, j->num_models, sizeof *j->models, compare_models);
             if (!md) return dv_error(err, DACVOX_ERROR_INTERNAL, NULL, DACVOX_NO_OFFSET, "voxel %zu lost its model", i);
-            last = (uint32_t)(md - j->models);
+            cache_cube(j, &cache, key.cube, (uint32_t)(md - j->models));
         }
-        md = &j->models[last];
+        md = &j->models[cache.model];
         r = j->xyzi + 4 * (md->start + md->placed++);
         r[0] = (uint8_t)(v->x - md->lo[0]);
         r[1] = (uint8_t)(v->y - md->lo[1]);
