@@ -1,12 +1,15 @@
 /* DAC and rank directory: encode speed, random-access reads per second (CPU, one thread),
- * sizes and expected 32-bit reads per access; and, for the rank directory layouts considered,
- * bytes per node, reads and 64-byte lines per query, counted over every node.
+ * sizes and expected 32-bit reads per access; for the rank directory layouts considered,
+ * bytes per node, reads and 64-byte lines per query, counted over every node; and the sizes
+ * of the real pointer sequences of the shared corpus's DAGs (2^3 colour leaves).
  * Usage: bench_dac [log2 n = 24] */
 #include "dac.h"
+#include "dag.h"
 #include "rank.h"
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
@@ -159,6 +162,118 @@ static void bench_rank(size_t n, const uint32_t *idx, size_t queries)
     free(m);
 }
 
+#define N_LAMBDAS 6
+static const double lambdas[N_LAMBDAS] = {0.0, 1.0, 2.0, 4.0, 8.0, 32.0};
+
+typedef struct corpus_totals {
+    uint64_t files, nodes, pointers, rank_words, plain;
+    double plain_reads;
+    uint64_t words[N_LAMBDAS];  /* DAC words per access cost */
+    double reads[N_LAMBDAS];    /* expected reads, summed over pointers */
+    uint64_t plain_levels[N_LAMBDAS], levels;
+} corpus_totals;
+
+static void add_level(corpus_totals *t, const dv_dag_level *lv)
+{
+    uint32_t n = lv->first[lv->count];
+    dv_dac_histogram h;
+    dv_dac_options opt;
+    dv_dac_plan plan;
+    dacvox_error e;
+    unsigned k;
+    dv_dac_histogram_build(lv->children, n, &h);
+    dv_dac_options_defaults(&opt);
+    if (dv_dac_plan_plain(&h, &plan, &e) != DACVOX_OK) exit(1);
+    t->plain += plan.words;
+    t->plain_reads += plan.reads * n;
+    for (k = 0; k < N_LAMBDAS; k++) {
+        opt.access_cost = lambdas[k];
+        if (dv_dac_plan_optimal(&h, &opt, &plan, &e) != DACVOX_OK) exit(1);
+        t->words[k] += plan.words;
+        t->reads[k] += plan.reads * n;
+        t->plain_levels[k] += plan.levels <= 1;
+    }
+    t->levels++;
+    t->nodes += lv->count;
+    t->pointers += n;
+    t->rank_words += dv_rank_words(lv->count);
+}
+
+static void print_totals(const corpus_totals *tp);
+
+static void corpus(void)
+{
+    char path[1024], line[4096];
+    FILE *manifest;
+    corpus_totals t;
+    memset(&t, 0, sizeof t);
+    snprintf(path, sizeof path, "%s/MANIFEST.tsv", DACVOX_CORPUS_DIR);
+    manifest = fopen(path, "r");
+    if (!manifest) {
+        printf("corpus: %s absent, skipped\n", path);
+        return;
+    }
+    while (fgets(line, sizeof line, manifest)) {
+        dacvox_scene *scene = NULL;
+        dacvox_dag *dag = NULL;
+        char *tab = strchr(line, '\t');
+        uint32_t level;
+        if (!tab || !strncmp(line, "file\t", 5)) continue;
+        *tab = '\0';
+        snprintf(path, sizeof path, "%s/%s", DACVOX_CORPUS_DIR, line);
+        if (dacvox_vox_read_file(path, NULL, &scene, NULL) == DACVOX_OK &&
+            dacvox_dag_build_voxels(scene->voxels, (size_t)scene->num_voxels, NULL, &dag, NULL) == DACVOX_OK) {
+            t.files++;
+            for (level = 0; level < dag->inner_levels; level++) add_level(&t, &dag->level[level]);
+        }
+        dacvox_dag_destroy(dag);
+        dacvox_scene_destroy(scene);
+    }
+    fclose(manifest);
+    printf("corpus: %llu files (2^3 colour leaves), one structure per level:\n", (unsigned long long)t.files);
+    print_totals(&t);
+}
+
+static void print_totals(const corpus_totals *tp)
+{
+    corpus_totals t = *tp;
+    double p = (double)t.pointers;
+    unsigned k;
+    printf("  %llu inner nodes, %llu level-local child pointers\n", (unsigned long long)t.nodes,
+           (unsigned long long)t.pointers);
+    printf("  plain               %6.3f bits/pointer  %4.2f reads/access\n", 32.0 * (double)t.plain / p,
+           t.plain_reads / p);
+    for (k = 0; k < N_LAMBDAS; k++)
+        printf("  dac lambda=%-4g     %6.3f bits/pointer  %4.2f reads/access  (%llu of %llu levels plain)\n",
+               lambdas[k], 32.0 * (double)t.words[k] / p, t.reads[k] / p, (unsigned long long)t.plain_levels[k],
+               (unsigned long long)t.levels);
+    printf("  rank directories    %6.3f bytes/node (masks included)\n", 4.0 * (double)t.rank_words / (double)t.nodes);
+}
+
+/* Large generated scenes, built brick by brick. */
+static void generated(dacvox_generator_kind kind, uint32_t size, uint32_t level)
+{
+    dacvox_generator gen;
+    dacvox_dag *dag = NULL;
+    int32_t lo[3], hi[3];
+    corpus_totals t;
+    uint32_t k;
+    memset(&t, 0, sizeof t);
+    dacvox_generator_defaults(&gen, kind);
+    gen.size = size;
+    gen.level = level;
+    if (dacvox_generator_bounds(&gen, lo, hi, NULL) != DACVOX_OK ||
+        dacvox_dag_build_bricks(lo, hi, 64, dacvox_generate_brick, &gen, NULL, &dag, NULL) != DACVOX_OK) {
+        printf("%s: build failed, skipped\n", dacvox_generator_kind_name(kind));
+        return;
+    }
+    for (k = 0; k < dag->inner_levels; k++) add_level(&t, &dag->level[k]);
+    printf("%s %u (%llu voxels, 2^3 colour leaves):\n", dacvox_generator_kind_name(kind), kind == DACVOX_GEN_MENGER ? level : size,
+           (unsigned long long)dag->voxel_count);
+    print_totals(&t);
+    dacvox_dag_destroy(dag);
+}
+
 int main(int argc, char **argv)
 {
     unsigned log2n = argc > 1 ? (unsigned)atoi(argv[1]) : 24;
@@ -192,6 +307,10 @@ int main(int argc, char **argv)
     }
     bench_rank(n, idx, queries);
     rank_layouts();
+    corpus();
+    generated(DACVOX_GEN_TERRAIN, 2048, 0);
+    generated(DACVOX_GEN_SHELL, 1024, 0);
+    generated(DACVOX_GEN_MENGER, 0, 6);
     free(idx);
     free(v);
     return 0;

@@ -7,7 +7,9 @@
 // version could get at best, and with sdsl's default t_b = 4.
 //
 // Asserted on the sequences a DAG level produces (pointers into a level sorted by reference
-// count: Zipf-like, geometric, small with outliers): ours <= 1.10 x sdsl's best fixed width.
+// count: Zipf-like, geometric, small with outliers) and, when the shared corpus is present, on
+// the real level-local pointer sequences of its DAGs (summed over levels, sdsl's t_b chosen
+// per level): ours <= 1.10 x sdsl's best fixed width.
 // docs/DAC.md explains where the difference comes from (1.5 vs ~1.06 bits per continuing
 // entry for the GPU block layout, against optimal widths per level).
 #include <sdsl/dac_vector.hpp>
@@ -19,6 +21,7 @@
 extern "C" {
 #include "harness.h"
 #include "dac.h"
+#include "dag.h"
 }
 
 namespace {
@@ -91,6 +94,67 @@ const char *const names[] = {"zipf<50k (DAG pointers)", "zipf<5M", "geometric bi
                              "uniform 12-bit", "uniform 32-bit", "sorted, gaps < 1000"};
 const bool typical[] = {true, true, true, true, false, false, false};
 
+// Our optimal DAC of one sequence: checked value by value; returns its bytes.
+double ours_checked(const std::vector<uint32_t> &v, const char *what, dv_dac_choice *ch)
+{
+    dv_dac_options opt;
+    dv_dac_desc d;
+    dacvox_error e;
+    dv_dac_options_defaults(&opt);
+    CHECK_STATUS(dv_dac_choose(v.data(), v.size(), &opt, ch, &e), DACVOX_OK);
+    std::vector<uint32_t> words((size_t)ch->dac.words);
+    CHECK_STATUS(dv_dac_serialize(v.data(), v.size(), &ch->dac, words.data(), words.size(), 0, &d, &e), DACVOX_OK);
+    for (size_t i = 0; i < v.size(); i++)
+        if (dv_dac_get(words.data(), d, (uint32_t)i) != v[i]) {
+            CHECK_MSG(0, "%s: our value %zu differs", what, i);
+            break;
+        }
+    return 4.0 * (double)ch->dac.words;
+}
+
+// Every inner level of every corpus file's DAG, one structure per level on both sides.
+void corpus_levels(const char *dir)
+{
+    char path[1024], line[4096];
+    std::snprintf(path, sizeof path, "%s/MANIFEST.tsv", dir);
+    FILE *manifest = std::fopen(path, "r");
+    double ours = 0, plain = 0, sdsl_best = 0;
+    uint64_t pointers = 0, levels = 0;
+    if (!manifest) return;
+    while (std::fgets(line, sizeof line, manifest)) {
+        char *tab = std::strchr(line, '\t');
+        dacvox_scene *scene = NULL;
+        dacvox_dag *dag = NULL;
+        if (!tab || !std::strncmp(line, "file\t", 5)) continue;
+        *tab = '\0';
+        std::snprintf(path, sizeof path, "%s/%s", dir, line);
+        if (dacvox_vox_read_file(path, NULL, &scene, NULL) == DACVOX_OK &&
+            dacvox_dag_build_voxels(scene->voxels, (size_t)scene->num_voxels, NULL, &dag, NULL) == DACVOX_OK) {
+            for (uint32_t k = 0; k < dag->inner_levels; k++) {
+                const dv_dag_level &lv = dag->level[k];
+                std::vector<uint32_t> v(lv.children, lv.children + lv.first[lv.count]);
+                std::vector<uint64_t> v64(v.begin(), v.end());
+                dv_dac_choice ch;
+                sdsl_result s;
+                ours += ours_checked(v, line, &ch);
+                plain += 4.0 * (double)ch.plain.words;
+                sweep<1>::run(v64, s);
+                CHECK(s.values_ok);
+                sdsl_best += (double)s.best_bytes;
+                pointers += v.size();
+                levels++;
+            }
+        }
+        dacvox_dag_destroy(dag);
+        dacvox_scene_destroy(scene);
+    }
+    std::fclose(manifest);
+    std::printf("%-26s %10.0f %10.0f %10.0f %10s %8.3f %8s %8.3f   (%llu levels, %llu pointers)\n",
+                "corpus DAG levels", ours, plain, sdsl_best, "-", ours / sdsl_best, "-", ours / plain,
+                (unsigned long long)levels, (unsigned long long)pointers);
+    CHECK_MSG(ours <= 1.10 * sdsl_best, "corpus: ours %.0f bytes, sdsl best per level %.0f", ours, sdsl_best);
+}
+
 }  // namespace
 
 int main()
@@ -106,24 +170,11 @@ int main()
         uint32_t acc = 0;
         for (size_t i = 0; i < n; i++) v64[i] = v32[i] = draw(&r, dist, &acc);
 
-        dv_dac_options opt;
         dv_dac_choice ch;
-        dv_dac_desc d;
-        dacvox_error e;
-        dv_dac_options_defaults(&opt);
-        CHECK_STATUS(dv_dac_choose(v32.data(), n, &opt, &ch, &e), DACVOX_OK);
-        std::vector<uint32_t> words((size_t)ch.dac.words);
-        CHECK_STATUS(dv_dac_serialize(v32.data(), n, &ch.dac, words.data(), words.size(), 0, &d, &e), DACVOX_OK);
-        for (size_t i = 0; i < n; i++)
-            if (dv_dac_get(words.data(), d, (uint32_t)i) != v32[i]) {
-                CHECK_MSG(0, "%s: our value %zu differs", names[dist], i);
-                break;
-            }
-
+        double ours = ours_checked(v32, names[dist], &ch), plain = 4.0 * (double)ch.plain.words;
         sdsl_result s;
         sweep<1>::run(v64, s);
         CHECK(s.values_ok);
-        double ours = 4.0 * (double)ch.dac.words, plain = 4.0 * (double)ch.plain.words;
         std::printf("%-26s %10.0f %10.0f %10llu %10llu %8.3f %8.3f %8.3f   widths", names[dist], ours, plain,
                     (unsigned long long)s.best_bytes, (unsigned long long)s.default_bytes, ours / (double)s.best_bytes,
                     ours / (double)s.default_bytes, ours / plain);
@@ -134,5 +185,7 @@ int main()
             CHECK_MSG(ours <= 1.10 * (double)s.best_bytes, "%s: ours %.0f bytes, sdsl best %llu", names[dist], ours,
                       (unsigned long long)s.best_bytes);
     }
+    if (tu_corpus_dir()) corpus_levels(tu_corpus_dir());
+    else std::printf("corpus absent: real DAG levels not compared\n");
     return tu_finish("test_sdsl_dac");
 }
