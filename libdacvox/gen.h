@@ -41,6 +41,9 @@ static inline int dv_gen_emit(dv_gen_sink *s, int32_t x, int32_t y, int32_t z, u
     return 1;
 }
 
+/* Bricks of any side the builder accepts (dacvox/build.h). */
+#define DV_GEN_MAX_BRICK DACVOX_BUILD_MAX_BRICK_SIDE
+
 /* A brick request: side^3 cells from (x0, y0, z0), x fastest. 64-bit so that x0 + side
  * never overflows. */
 typedef struct dv_gen_brick {

@@ -61,7 +61,7 @@ static uint16_t common_ones(uint32_t lo, uint32_t hi, uint32_t level)
 void dv_gen_menger_brick(const dacvox_generator *g, const dv_gen_brick *b, dv_gen_brick_result *r)
 {
     uint32_t n = menger_side(g), side = b->side, i, j, k;
-    uint16_t mx[256], my[256];
+    uint16_t mx[DV_GEN_MAX_BRICK], my[DV_GEN_MAX_BRICK];
     uint32_t xa, xb, ya, yb, za, zb; /* the brick's cells inside the sponge, brick-local, half-open */
     int64_t lo[3], hi[3];
     uint16_t cx, cy, cz;

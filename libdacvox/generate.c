@@ -7,7 +7,6 @@
 
 #define GEN_MAX_SIZE 65536u
 #define GEN_MAX_LEVEL 12u
-#define GEN_MAX_BRICK 256u
 #define GEN_COLOR_TEST_SIDE 18
 
 void dacvox_generator_defaults(dacvox_generator *gen, dacvox_generator_kind kind)
@@ -180,7 +179,7 @@ dacvox_status dacvox_generate_brick(void *user, int32_t x0, int32_t y0, int32_t 
     dacvox_status s = DACVOX_OK;
 
     if (!valid_generator(g, NULL) || !cells || !kind || !fill) return DACVOX_ERROR_INVALID_ARGUMENT;
-    if (side < 1 || side > GEN_MAX_BRICK || (side & (side - 1))) return DACVOX_ERROR_INVALID_ARGUMENT;
+    if (side < 1 || side > DV_GEN_MAX_BRICK || (side & (side - 1))) return DACVOX_ERROR_INVALID_ARGUMENT;
     *fill = 0;
     dv_gen_upper_corner(g, hi);
     if ((int64_t)x0 > hi[0] || (int64_t)y0 > hi[1] || (int64_t)z0 > hi[2] || (int64_t)x0 + side <= 0 ||

@@ -299,6 +299,35 @@ static void test_color_test(void)
 
 /* ---- bricks against the stream ---- */
 
+/* One brick against the rasterised stream; returns its class. */
+static dacvox_brick_kind check_brick(const dacvox_generator *gen, const grid *ref, const int64_t org[3], uint32_t side,
+                                     uint8_t *cells)
+{
+    dacvox_brick_kind kind = DACVOX_BRICK_DENSE;
+    uint8_t fill = 0;
+    uint32_t i, j, k;
+    memset(cells, 0xAB, (size_t)side * side * side);
+    CHECK_STATUS(dacvox_generate_brick((void *)gen, (int32_t)org[0], (int32_t)org[1], (int32_t)org[2], side, cells,
+                                       &kind, &fill),
+                 DACVOX_OK);
+    if (kind == DACVOX_BRICK_FULL) CHECK(fill != 0);
+    for (k = 0; k < side; k++)
+        for (j = 0; j < side; j++)
+            for (i = 0; i < side; i++) {
+                uint8_t want = grid_at(ref, org[0] + i, org[1] + j, org[2] + k);
+                uint8_t got = kind == DACVOX_BRICK_DENSE  ? cells[i + (size_t)side * (j + (size_t)side * k)]
+                              : kind == DACVOX_BRICK_FULL ? fill
+                                                          : 0;
+                if (got != want) {
+                    CHECK_MSG(0, "%s brick (%lld %lld %lld) side %u kind %d: cell (%u %u %u) is %u, want %u",
+                              dacvox_generator_kind_name(gen->kind), (long long)org[0], (long long)org[1],
+                              (long long)org[2], side, (int)kind, i, j, k, got, want);
+                    return kind;
+                }
+            }
+    return kind;
+}
+
 static void check_bricks(const dacvox_generator *gen, tu_rng *rng, int trials, uint32_t max_log_side, int *counts)
 {
     grid ref;
@@ -306,37 +335,16 @@ static void check_bricks(const dacvox_generator *gen, tu_rng *rng, int trials, u
     int trial;
     stream_to_grid(gen, &ref);
     for (trial = 0; trial < trials; trial++) {
-        uint32_t side = 1u << tu_rng_below(rng, max_log_side + 1), i, j, k;
+        uint32_t side = 1u << tu_rng_below(rng, max_log_side + 1);
         int64_t org[3];
-        dacvox_brick_kind kind = DACVOX_BRICK_DENSE;
-        uint8_t fill = 0;
-        int a, bad = 0;
+        int a;
         for (a = 0; a < 3; a++) {
             /* a third aligned to the side, the rest anywhere, some straddling the bounds */
             int64_t span = ref.n[a] + 2 * (int64_t)side;
             org[a] = (int64_t)tu_rng_below(rng, (uint32_t)span) - side;
             if (tu_rng_below(rng, 3) == 0) org[a] = org[a] >= 0 ? org[a] / side * side : -(int64_t)side;
         }
-        memset(cells, 0xAB, (size_t)side * side * side);
-        CHECK_STATUS(dacvox_generate_brick((void *)gen, (int32_t)org[0], (int32_t)org[1], (int32_t)org[2], side, cells,
-                                           &kind, &fill),
-                     DACVOX_OK);
-        counts[kind]++;
-        if (kind == DACVOX_BRICK_FULL) CHECK(fill != 0);
-        for (k = 0; k < side && !bad; k++)
-            for (j = 0; j < side && !bad; j++)
-                for (i = 0; i < side && !bad; i++) {
-                    uint8_t want = grid_at(&ref, org[0] + i, org[1] + j, org[2] + k);
-                    uint8_t got = kind == DACVOX_BRICK_DENSE  ? cells[i + (size_t)side * (j + (size_t)side * k)]
-                                  : kind == DACVOX_BRICK_FULL ? fill
-                                                              : 0;
-                    if (got != want) {
-                        CHECK_MSG(0, "%s brick (%lld %lld %lld) side %u kind %d: cell (%u %u %u) is %u, want %u",
-                                  dacvox_generator_kind_name(gen->kind), (long long)org[0], (long long)org[1],
-                                  (long long)org[2], side, (int)kind, i, j, k, got, want);
-                        bad = 1;
-                    }
-                }
+        counts[check_brick(gen, &ref, org, side, cells)]++;
     }
     free(cells);
     free(ref.c);
@@ -376,6 +384,17 @@ static void test_bricks(void)
     check_bricks(&gen, &rng, 4, 8, counts);
     dacvox_generator_defaults(&gen, DACVOX_GEN_COLOR_TEST);
     check_bricks(&gen, &rng, 60, 5, counts);
+    {
+        /* a brick larger than 256 around a whole small sponge */
+        static const int64_t org[3] = {-300, -5, -480};
+        grid ref;
+        uint8_t *cells = (uint8_t *)malloc((size_t)512 * 512 * 512);
+        dacvox_generator_defaults(&gen, DACVOX_GEN_MENGER);
+        stream_to_grid(&gen, &ref);
+        CHECK(check_brick(&gen, &ref, org, 512, cells) == DACVOX_BRICK_DENSE);
+        free(cells);
+        free(ref.c);
+    }
     /* every class occurred, so each was checked */
     CHECK(counts[DACVOX_BRICK_EMPTY] > 0 && counts[DACVOX_BRICK_FULL] > 0 && counts[DACVOX_BRICK_DENSE] > 0);
 }
@@ -409,7 +428,8 @@ static void test_brick_classes(void)
     /* bad sides and NULLs */
     CHECK_STATUS(dacvox_generate_brick(&gen, 0, 0, 0, 3, cells, &kind, &fill), DACVOX_ERROR_INVALID_ARGUMENT);
     CHECK_STATUS(dacvox_generate_brick(&gen, 0, 0, 0, 0, cells, &kind, &fill), DACVOX_ERROR_INVALID_ARGUMENT);
-    CHECK_STATUS(dacvox_generate_brick(&gen, 0, 0, 0, 512, cells, &kind, &fill), DACVOX_ERROR_INVALID_ARGUMENT);
+    CHECK_STATUS(dacvox_generate_brick(&gen, 0, 0, 0, 2 * DACVOX_BUILD_MAX_BRICK_SIDE, cells, &kind, &fill),
+                 DACVOX_ERROR_INVALID_ARGUMENT);
     CHECK_STATUS(dacvox_generate_brick(&gen, 0, 0, 0, 8, NULL, &kind, &fill), DACVOX_ERROR_INVALID_ARGUMENT);
     CHECK_STATUS(dacvox_generate_brick(NULL, 0, 0, 0, 8, cells, &kind, &fill), DACVOX_ERROR_INVALID_ARGUMENT);
     /* extreme coordinates do not overflow */

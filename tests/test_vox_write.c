@@ -13,6 +13,8 @@
 
 #if !defined(_WIN32)
 #  include <dirent.h>
+#  include <sys/stat.h>
+#  include <unistd.h>
 #endif
 
 /* ---- a growable memory sink for dacvox_write_fn ---- */
@@ -527,6 +529,13 @@ static void test_files(void)
     CHECK_STATUS(dacvox_vox_write_file(NULL, v, 2, NULL, NULL, &e), DACVOX_ERROR_INVALID_ARGUMENT);
 #if !defined(_WIN32)
     CHECK(files_named("vox_write_ok.vox.tmp") == 0 && files_named("vox_write_oom.vox") == 0);
+    /* a directory in the way: the final rename fails and the temporary file goes */
+    snprintf(path, sizeof path, "%s", tu_tmp_path("vox_write_dir.vox"));
+    mkdir(path, 0755);
+    CHECK_STATUS(dacvox_vox_write_file(path, v, 2, NULL, NULL, &e), DACVOX_ERROR_IO);
+    CHECK(e.status == DACVOX_ERROR_IO && strstr(e.message, "rename") != NULL);
+    CHECK(files_named("vox_write_dir.vox.tmp") == 0);
+    rmdir(path);
 #endif
 }
 

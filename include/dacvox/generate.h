@@ -75,7 +75,8 @@ DACVOX_API dacvox_status dacvox_generator_bounds(const dacvox_generator *gen, in
 DACVOX_API dacvox_status dacvox_generator_palette(const dacvox_generator *gen, dacvox_rgba palette[256],
                                                   dacvox_error *err);
 
-/* A dacvox_brick_fn: user is a const dacvox_generator*. side is a power of two 1..256, the
+/* A dacvox_brick_fn: user is a const dacvox_generator*. side is a power of two from 1 to
+ * DACVOX_BUILD_MAX_BRICK_SIDE (1024, what the builder accepts), the
  * brick may lie anywhere (cells outside the scene are empty) and cells must hold side^3
  * bytes. The classification is exact: EMPTY iff the brick holds no voxel, FULL iff every cell
  * holds *fill (proved without filling where cheap: balls' bricks wholly inside or outside,
