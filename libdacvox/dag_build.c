@@ -441,6 +441,7 @@ static dacvox_status reduce_voxels(dv_build *b, uint32_t top, const int64_t corn
                                            (uint32_t)(keep_hi[2] - corner[2]));
     /* No code has a bit above far's highest: that coordinate's top bit is the highest there is. */
     unsigned hi = low + dv_bit_width64(far);
+    const int all = kept == n; /* every voxel is inside: skip the checks */
     int bucketed;
     size_t nbuckets = (size_t)1 << DV_RADIX_PARTITION_BITS, at[(1u << DV_RADIX_PARTITION_BITS) + 1];
     size_t i, d, scratch_n = kept;
@@ -456,7 +457,7 @@ static dacvox_status reduce_voxels(dv_build *b, uint32_t top, const int64_t corn
     memset(at, 0, sizeof at);
     if (bucketed) {
         for (i = 0; i < n; i++)
-            if (inside(&v[i], keep_lo, keep_hi)) at[bucket_of(&v[i], corner, mid - low) + 1]++;
+            if (all || inside(&v[i], keep_lo, keep_hi)) at[bucket_of(&v[i], corner, mid - low) + 1]++;
         for (d = 0, scratch_n = 0; d < nbuckets; d++) {
             if (at[d + 1] > scratch_n) scratch_n = at[d + 1];
             at[d + 1] += at[d];
@@ -478,7 +479,7 @@ static dacvox_status reduce_voxels(dv_build *b, uint32_t top, const int64_t corn
         for (i = 0; i < n; i++) {
             uint64_t code, key;
             size_t to;
-            if (!inside(&v[i], keep_lo, keep_hi)) continue;
+            if (!all && !inside(&v[i], keep_lo, keep_hi)) continue;
             code = voxel_code(&v[i], corner);
             key = packed ? code << 8 | v[i].c : code;
             /* The same function as the histogram: every bucket gets exactly its count. */
