@@ -23,3 +23,12 @@ file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdsl" )
   add_subdirectory(sdsl)
 endif()
+
+# The installed package (CMake config + pkg-config) and add_subdirectory work for a consumer.
+# Not under sanitizers: the consumer is built without them.
+if(DACVOX_INSTALL AND NOT DACVOX_SANITIZE AND CMAKE_HOST_UNIX)
+  add_test(NAME test_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/package-work)
+  set_tests_properties(test_package PROPERTIES TIMEOUT 600)
+endif()

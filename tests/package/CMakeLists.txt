@@ -1,0 +1,10 @@
+# Consumer project used by tests/package/run.sh: find_package or add_subdirectory.
+cmake_minimum_required(VERSION 3.16)
+project(dacvox_consumer C)
+if(DACVOX_SOURCE_DIR)
+  add_subdirectory(${DACVOX_SOURCE_DIR} dacvox)
+else()
+  find_package(dacvox 0.1 REQUIRED)
+endif()
+add_executable(consumer consumer.c)
+target_link_libraries(consumer PRIVATE dacvox::dacvox)
