@@ -105,7 +105,7 @@ dacvox_status dv_dac_serialize(const uint32_t *values, size_t n, const dv_dac_pl
     if ((st = check_plan(values, n, plan, err)) != DACVOX_OK) return st;
     levels = plan->levels;
     end = (uint64_t)pos + plan->words;
-    if (end > ((uint64_t)1 << 32))
+    if (end > ((uint64_t)1 << 32) || (uint64_t)pos + dv_dac_prefix_words(levels) > UINT32_MAX)
         return dv_error(err, DACVOX_ERROR_LIMIT, "dac", DACVOX_NO_OFFSET,
                         "structure would end at word %llu, beyond the 2^32 words a GPU index reaches",
                         (unsigned long long)end);

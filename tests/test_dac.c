@@ -223,6 +223,13 @@ static void test_errors(void)
     /* too small, beyond 2^32, a plan for other values: refused, nothing written */
     CHECK_STATUS(dv_dac_serialize(v, 100, &p, buf, (size_t)p.words - 1, 0, &d, &e), DACVOX_ERROR_BUFFER_TOO_SMALL);
     CHECK_STATUS(dv_dac_serialize(v, 100, &p, buf, SIZE_MAX, (size_t)UINT32_MAX - 2, &d, &e), DACVOX_ERROR_LIMIT);
+    {   /* a structure of just its 3 self-description words must still leave base below 2^32 */
+        dv_dac_histogram hz;
+        dv_dac_plan pz;
+        dv_dac_histogram_build(v, 0, &hz);
+        CHECK_STATUS(dv_dac_plan_plain(&hz, &pz, &e), DACVOX_OK);
+        CHECK_STATUS(dv_dac_serialize(v, 0, &pz, buf, SIZE_MAX, (size_t)UINT32_MAX - 2, &d, &e), DACVOX_ERROR_LIMIT);
+    }
     v[3] = 0xFFFFFFu;
     CHECK_STATUS(dv_dac_serialize(v, 100, &p, buf, 400, 0, &d, &e), DACVOX_ERROR_INVALID_ARGUMENT);
     v[3] = 3 * 37;
