@@ -6,7 +6,8 @@
 #include "morton.h"
 
 typedef struct frame {
-    uint32_t mask, base, next_bit; /* node's child mask, rank of its first child, next octant */
+    uint32_t node, mask, base;     /* the node, its child mask and the rank of its first child */
+    uint32_t next_bit;             /* next octant to visit */
     uint32_t x, y, z;              /* its minimum corner, relative to the origin */
 } frame;
 
@@ -37,6 +38,7 @@ static int emit_leaf(walk *k, uint32_t leaf, uint32_t side_log2, uint32_t x, uin
 static void load_node(const uint32_t *w, uint32_t level, uint32_t node, frame *f, uint32_t x, uint32_t y, uint32_t z)
 {
     dv_rank_mask_and_base(w, dv_blob_rank_desc(w, level), node, &f->mask, &f->base);
+    f->node = node;
     f->next_bit = 0;
     f->x = x;
     f->y = y;
@@ -54,15 +56,14 @@ static int walk_dag(walk *k)
     load_node(w, 0, 0, &stack[0], 0, 0, 0);
     while (depth >= 0) {
         frame *f = &stack[depth];
-        uint32_t c = f->next_bit, half, idx, child, cx, cy, cz;
+        uint32_t c = f->next_bit, half, child, cx, cy, cz;
         while (c < 8u && ((f->mask >> c) & 1u) == 0u) c++;
         if (c == 8u) {
             depth--;
             continue;
         }
         f->next_bit = c + 1u;
-        idx = f->base + dv_popcount32(f->mask & ((1u << c) - 1u));
-        child = dv_dac_get(w, dv_blob_dac_desc(w, (uint32_t)depth), idx);
+        child = dv_blob_child(w, (uint32_t)depth, f->node, f->mask, f->base, c);
         half = 1u << (levels - (uint32_t)depth - 1u);
         cx = f->x + (c & 1u) * half;
         cy = f->y + ((c >> 1) & 1u) * half;

@@ -1,5 +1,5 @@
 /* Internals of the blob modules (blob_*.c): the reference readers that decode, lookup and the
- * GLSL traversal share, checksums, the per-level plan choice. Layout constants: blob_layout.h. */
+ * GLSL traversal share, placement rules, checksums, the cost model. Layout: blob_layout.h. */
 #ifndef DACVOX_BLOB_INTERNAL_H
 #define DACVOX_BLOB_INTERNAL_H
 
@@ -11,13 +11,35 @@
 
 /* ---- reference readers (C99/GLSL 4.30 common subset; the blob has been validated) ---- */
 
-/* Descriptors of inner level k's rank directory and pointer DAC, from its directory record. */
+/* Word `field` of inner level k's directory record. */
+uint32_t dv_blob_record(const uint32_t *words, uint32_t level, uint32_t field);
+/* Descriptors of inner level k's child-mask and unique-mask rank directories (the latter only
+ * when the level's UNIQUE is nonzero) and of the DAC of its shared children. */
 dv_rank_desc dv_blob_rank_desc(const uint32_t *words, uint32_t level);
+dv_rank_desc dv_blob_unique_rank_desc(const uint32_t *words, uint32_t level);
 dv_dac_desc dv_blob_dac_desc(const uint32_t *words, uint32_t level);
+
+/* Entry of the level below that child c of node `node` of inner level k is; the child must
+ * exist (bit c of the node's mask set). mask and base are dv_rank_mask_and_base's answers
+ * for the node (a caller visiting several children reads them once). */
+uint32_t dv_blob_child(const uint32_t *words, uint32_t level, uint32_t node, uint32_t mask, uint32_t base,
+                       uint32_t c);
 
 /* Value of cell `cell` (x + s*y + s*s*z, s = leaf side) of leaf `leaf`: 0 empty, else the
  * colour index (1 in geometry-only blobs). With inline leaf masks, `leaf` is the mask itself. */
 uint32_t dv_blob_leaf_cell(const uint32_t *words, uint32_t leaf, uint32_t cell);
+
+/* ---- placement (shared by encoder and validator) ---- */
+/* Words a leaf record takes in the table, and bytes of one leaf. */
+uint32_t dv_blob_leaf_bytes(uint32_t leaf_log2, int geometry_only);
+/* 1 when no 45-node group of a rank directory of `nodes` nodes at `base` crosses a 64-byte
+ * line: base on a line, or the whole (single-group) directory inside one line. */
+int dv_blob_rank_placed(uint64_t base, uint32_t nodes);
+/* The first position >= pos where dv_blob_rank_placed holds. */
+uint64_t dv_blob_place_rank(uint64_t pos, uint32_t nodes);
+/* Alignment in words of a leaf table whose records are `bytes` bytes: a record never crosses
+ * a 64-byte line (1 for 1-byte records). */
+uint32_t dv_blob_leaf_align(uint32_t bytes);
 
 /* ---- checksums ---- */
 /* CRC32C of words [0, payload offset) with the header CRC word taken as zero, and of
@@ -29,6 +51,8 @@ uint32_t dv_blob_payload_crc(const uint32_t *words, size_t payload_offset, size_
 void dv_blob_seal(uint32_t *words, size_t num_words);
 
 /* ---- encoder's cost model (blob_plan.c) ---- */
+/* Expected 32-bit reads of one rank query (mask word and anchor). */
+#define DV_BLOB_RANK_READS 2.0
 /* The plan for one pointer sequence under the options' cost model (force flags included), and
  * its cost in bits: 32 * words + read_cost * count * reads. */
 dacvox_status dv_blob_choose_plan(const dv_dac_histogram *hist, const dacvox_blob_options *options,

@@ -19,7 +19,7 @@
 #define DV_BLOB_HDR_MAGIC1 1u
 #define DV_BLOB_HDR_MAJOR 2u
 #define DV_BLOB_HDR_MINOR 3u
-#define DV_BLOB_HDR_HEADER_WORDS 4u      /* words of this header (40 in 1.0) */
+#define DV_BLOB_HDR_HEADER_WORDS 4u      /* words of this header (32 in 1.0); the directory follows */
 #define DV_BLOB_HDR_TOTAL_WORDS 5u       /* words of the whole blob */
 #define DV_BLOB_HDR_FLAGS 6u
 #define DV_BLOB_HDR_LEVELS 7u            /* L: the root cube has side 2^L (0: empty scene) */
@@ -30,20 +30,18 @@
 #define DV_BLOB_HDR_BBOX_MAX 16u         /* 3 words, int32 */
 #define DV_BLOB_HDR_VOXELS_LO 19u        /* occupied cells, low 32 bits */
 #define DV_BLOB_HDR_VOXELS_HI 20u        /* occupied cells, high 32 bits */
-#define DV_BLOB_HDR_DIR_OFFSET 21u       /* first word of the level directory */
-#define DV_BLOB_HDR_DIR_RECORD_WORDS 22u /* words per directory record (8 in 1.0) */
-#define DV_BLOB_HDR_PAYLOAD_OFFSET 23u   /* first word after the directory (payload CRC start) */
-#define DV_BLOB_HDR_PALETTE_OFFSET 24u   /* 0 when there is no palette */
-#define DV_BLOB_HDR_PALETTE_WORDS 25u    /* 256 or 0 */
-#define DV_BLOB_HDR_MATERIALS_OFFSET 26u /* 0 when there is no material */
-#define DV_BLOB_HDR_MATERIAL_COUNT 27u
-#define DV_BLOB_HDR_MATERIAL_WORDS 28u   /* words per material record (16 in 1.0) */
-#define DV_BLOB_HDR_LEAVES_OFFSET 29u    /* 0 when there is no leaf table */
-#define DV_BLOB_HDR_LEAVES_WORDS 30u
-#define DV_BLOB_HDR_HEADER_CRC 31u       /* CRC32C of words [0, payload offset), this word as 0 */
-#define DV_BLOB_HDR_PAYLOAD_CRC 32u      /* CRC32C of words [payload offset, total words) */
-#define DV_BLOB_HDR_RESERVED 33u         /* words 33..39: zero */
-#define DV_BLOB_HEADER_WORDS 40u
+#define DV_BLOB_HDR_DIR_RECORD_WORDS 21u /* words per directory record (11 in 1.0) */
+#define DV_BLOB_HDR_PAYLOAD_OFFSET 22u   /* first word after the directory (payload CRC start) */
+#define DV_BLOB_HDR_PALETTE_OFFSET 23u   /* 0 when there is no palette */
+#define DV_BLOB_HDR_PALETTE_WORDS 24u    /* 256 or 0 */
+#define DV_BLOB_HDR_MATERIALS_OFFSET 25u /* 0 when there is no material */
+#define DV_BLOB_HDR_MATERIAL_COUNT 26u
+#define DV_BLOB_HDR_MATERIAL_WORDS 27u   /* words per material record (16 in 1.0) */
+#define DV_BLOB_HDR_LEAVES_OFFSET 28u    /* 0 when there is no leaf table */
+#define DV_BLOB_HDR_LEAVES_WORDS 29u
+#define DV_BLOB_HDR_HEADER_CRC 30u       /* CRC32C of words [0, payload offset), this word as 0 */
+#define DV_BLOB_HDR_PAYLOAD_CRC 31u      /* CRC32C of words [payload offset, total words) */
+#define DV_BLOB_HEADER_WORDS 32u
 
 /* ---- flags (header word 6); other bits are reserved and zero ---- */
 #define DV_BLOB_FLAG_GEOMETRY_ONLY 0x1u     /* leaves hold occupancy only (no colour) */
@@ -53,23 +51,32 @@
 #define DV_BLOB_FLAG_LEAF_MASKS_INLINE 0x10u /* last inner level's pointers are 2^3 leaf masks */
 #define DV_BLOB_FLAGS_KNOWN 0x1Fu
 
-/* ---- level directory: one record per inner level, record k at dir offset + 8k ---- */
-#define DV_BLOB_DIR_NODES 0u          /* n_k nodes (also the rank directory's count) */
-#define DV_BLOB_DIR_POINTERS 1u       /* set mask bits = pointers (rank ones, DAC count) */
-#define DV_BLOB_DIR_TARGETS 2u        /* nodes of level k + 1, leaves, or 256 for inline masks */
-#define DV_BLOB_DIR_ENCODING 3u       /* DV_BLOB_ENCODING_*: 1 plain, 2 DAC */
-#define DV_BLOB_DIR_RANK_BASE 4u      /* rank directory's first group (multiple of 16) */
-#define DV_BLOB_DIR_DAC_BASE 5u       /* pointer DAC's level 0 */
-#define DV_BLOB_DIR_DAC_WIDTHS_LO 6u  /* chunk widths of DAC levels 0..3, one byte each */
-#define DV_BLOB_DIR_DAC_WIDTHS_HI 7u  /* chunk widths of DAC levels 4..7 */
-#define DV_BLOB_DIR_RECORD_WORDS 8u
+/* ---- level directory: one record per inner level, record k at header words + 11k ----
+ * Child c of node i (bit c of its mask set) is entry t of the level below, where
+ *   t = SHARED + urank(8i + c)              if bit c of the node's unique mask is set,
+ *   t = DAC[rank(8i + c) - urank(8i + c)]   otherwise,
+ * rank counting the child masks' bits and urank the unique masks' bits (urank = 0 when the
+ * level has no unique-mask directory). Unique children are the entries of the level below
+ * referenced exactly once; the canonical order numbers them last, in the order of their one
+ * pointer, so their index needs no stored pointer. */
+#define DV_BLOB_DIR_NODES 0u            /* n_k nodes (both rank directories' count) */
+#define DV_BLOB_DIR_POINTERS 1u         /* children: set child-mask bits (rank ones) */
+#define DV_BLOB_DIR_TARGETS 2u          /* entries of the level below (nodes, leaves, or 256 masks) */
+#define DV_BLOB_DIR_SHARED 3u           /* first unique entry; DAC values are below it */
+#define DV_BLOB_DIR_UNIQUE 4u           /* unique children (= TARGETS - SHARED; unique-rank ones) */
+#define DV_BLOB_DIR_RANK_BASE 5u        /* child-mask rank directory */
+#define DV_BLOB_DIR_UNIQUE_RANK_BASE 6u /* unique-mask rank directory, 0 when UNIQUE is 0 */
+#define DV_BLOB_DIR_ENCODING 7u         /* DV_BLOB_ENCODING_* of the DAC of shared children */
+#define DV_BLOB_DIR_DAC_BASE 8u         /* its level 0; it holds POINTERS - UNIQUE values */
+#define DV_BLOB_DIR_DAC_WIDTHS_LO 9u    /* chunk widths of DAC levels 0..3, one byte each */
+#define DV_BLOB_DIR_DAC_WIDTHS_HI 10u   /* chunk widths of DAC levels 4..7 */
+#define DV_BLOB_DIR_RECORD_WORDS 11u
 
 #define DV_BLOB_ENCODING_PLAIN 1u     /* one fixed-width level (at most one DAC level) */
 #define DV_BLOB_ENCODING_DAC 2u       /* two or more DAC levels */
 
 /* ---- sections ---- */
-#define DV_BLOB_RANK_ALIGN_WORDS 16u   /* rank bases are multiples of 16 words: one 64-byte line */
-#define DV_BLOB_LEAVES_ALIGN_WORDS 16u /* the leaf table starts on a 64-byte line */
+#define DV_BLOB_LINE_WORDS 16u /* 64 bytes: no rank group and no leaf record crosses one */
 #define DV_BLOB_PALETTE_WORDS 256u     /* entry c = colour of index c: r | g << 8 | b << 16 | a << 24 */
 
 /* ---- material record (16 words), sorted by strictly increasing palette index ---- */

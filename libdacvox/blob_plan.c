@@ -17,7 +17,6 @@ void dacvox_blob_options_defaults(dacvox_blob_options *options)
     options->struct_size = sizeof *options;
     options->read_cost = DACVOX_BLOB_DEFAULT_READ_COST;
     options->dac_max_levels = DV_DAC_MAX_LEVELS;
-    options->leaf_masks = DACVOX_BLOB_LEAF_MASKS_AUTO;
 }
 
 dacvox_status dv_blob_check_options(const dacvox_blob_options *options, dacvox_blob_options *out,
@@ -41,9 +40,10 @@ dacvox_status dv_blob_check_options(const dacvox_blob_options *options, dacvox_b
     if (options->force_plain && options->force_dac)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "options", DACVOX_NO_OFFSET,
                         "options.force_plain and options.force_dac exclude each other");
-    if ((unsigned)options->leaf_masks > (unsigned)DACVOX_BLOB_LEAF_MASKS_INLINE)
+    if ((unsigned)options->unique_children > (unsigned)DACVOX_BLOB_ALWAYS ||
+        (unsigned)options->leaf_masks_inline > (unsigned)DACVOX_BLOB_ALWAYS)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "options", DACVOX_NO_OFFSET,
-                        "options.leaf_masks is %d; it must be AUTO, TABLE or INLINE", (int)options->leaf_masks);
+                        "options.unique_children and options.leaf_masks_inline must be AUTO, NEVER or ALWAYS");
     if (options->allocator && (!options->allocator->alloc || !options->allocator->free))
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "options", DACVOX_NO_OFFSET,
                         "options.allocator must set both alloc and free");

@@ -3,28 +3,52 @@
  * recursion) so the GLSL traversal can mirror them line by line: words[i] -> read_u32(i). */
 #include "blob_internal.h"
 
-static uint32_t record_word(const uint32_t *words, uint32_t level, uint32_t field)
+uint32_t dv_blob_record(const uint32_t *words, uint32_t level, uint32_t field)
 {
-    return words[words[DV_BLOB_HDR_DIR_OFFSET] + level * words[DV_BLOB_HDR_DIR_RECORD_WORDS] + field];
+    return words[words[DV_BLOB_HDR_HEADER_WORDS] + level * words[DV_BLOB_HDR_DIR_RECORD_WORDS] + field];
 }
 
 dv_rank_desc dv_blob_rank_desc(const uint32_t *words, uint32_t level)
 {
     dv_rank_desc d;
-    d.base = record_word(words, level, DV_BLOB_DIR_RANK_BASE);
-    d.count = record_word(words, level, DV_BLOB_DIR_NODES);
-    d.ones = record_word(words, level, DV_BLOB_DIR_POINTERS);
+    d.base = dv_blob_record(words, level, DV_BLOB_DIR_RANK_BASE);
+    d.count = dv_blob_record(words, level, DV_BLOB_DIR_NODES);
+    d.ones = dv_blob_record(words, level, DV_BLOB_DIR_POINTERS);
+    return d;
+}
+
+dv_rank_desc dv_blob_unique_rank_desc(const uint32_t *words, uint32_t level)
+{
+    dv_rank_desc d;
+    d.base = dv_blob_record(words, level, DV_BLOB_DIR_UNIQUE_RANK_BASE);
+    d.count = dv_blob_record(words, level, DV_BLOB_DIR_NODES);
+    d.ones = dv_blob_record(words, level, DV_BLOB_DIR_UNIQUE);
     return d;
 }
 
 dv_dac_desc dv_blob_dac_desc(const uint32_t *words, uint32_t level)
 {
     dv_dac_desc d;
-    d.base = record_word(words, level, DV_BLOB_DIR_DAC_BASE);
-    d.count = record_word(words, level, DV_BLOB_DIR_POINTERS);
-    d.widths_lo = record_word(words, level, DV_BLOB_DIR_DAC_WIDTHS_LO);
-    d.widths_hi = record_word(words, level, DV_BLOB_DIR_DAC_WIDTHS_HI);
+    d.base = dv_blob_record(words, level, DV_BLOB_DIR_DAC_BASE);
+    d.count = dv_blob_record(words, level, DV_BLOB_DIR_POINTERS) - dv_blob_record(words, level, DV_BLOB_DIR_UNIQUE);
+    d.widths_lo = dv_blob_record(words, level, DV_BLOB_DIR_DAC_WIDTHS_LO);
+    d.widths_hi = dv_blob_record(words, level, DV_BLOB_DIR_DAC_WIDTHS_HI);
     return d;
+}
+
+uint32_t dv_blob_child(const uint32_t *words, uint32_t level, uint32_t node, uint32_t mask, uint32_t base,
+                       uint32_t c)
+{
+    uint32_t below = (1u << c) - 1u;
+    uint32_t rank = base + dv_popcount32(mask & below);
+    uint32_t urank = 0u;
+    if (dv_blob_record(words, level, DV_BLOB_DIR_UNIQUE) != 0u) {
+        uint32_t umask, ubase;
+        dv_rank_mask_and_base(words, dv_blob_unique_rank_desc(words, level), node, &umask, &ubase);
+        urank = ubase + dv_popcount32(umask & below);
+        if (((umask >> c) & 1u) != 0u) return dv_blob_record(words, level, DV_BLOB_DIR_SHARED) + urank;
+    }
+    return dv_dac_get(words, dv_blob_dac_desc(words, level), rank - urank);
 }
 
 uint32_t dv_blob_leaf_cell(const uint32_t *words, uint32_t leaf, uint32_t cell)
@@ -73,7 +97,7 @@ uint32_t dacvox_blob_lookup(const uint32_t *words, int32_t x, int32_t y, int32_t
         uint32_t mask, base;
         dv_rank_mask_and_base(words, dv_blob_rank_desc(words, level), node, &mask, &base);
         if (((mask >> c) & 1u) == 0u) return 0u;
-        node = dv_dac_get(words, dv_blob_dac_desc(words, level), base + dv_popcount32(mask & ((1u << c) - 1u)));
+        node = dv_blob_child(words, level, node, mask, base, c);
     }
     leaf_mask = (1u << leaf_log2) - 1u;
     cell = (rx & leaf_mask) | ((ry & leaf_mask) << leaf_log2) | ((rz & leaf_mask) << (2u * leaf_log2));

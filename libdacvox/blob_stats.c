@@ -35,7 +35,7 @@ dacvox_status dacvox_blob_get_stats(const uint32_t *words, size_t num_words, dac
 
     stats->bytes_total = 4u * (uint64_t)num_words;
     stats->bytes_header = 4u * (uint64_t)w[DV_BLOB_HDR_HEADER_WORDS];
-    stats->bytes_directory = 4u * ((uint64_t)w[DV_BLOB_HDR_PAYLOAD_OFFSET] - w[DV_BLOB_HDR_DIR_OFFSET]);
+    stats->bytes_directory = 4u * ((uint64_t)w[DV_BLOB_HDR_PAYLOAD_OFFSET] - w[DV_BLOB_HDR_HEADER_WORDS]);
     stats->bytes_palette = 4u * (uint64_t)w[DV_BLOB_HDR_PALETTE_WORDS];
     stats->bytes_materials = 4u * (uint64_t)w[DV_BLOB_HDR_MATERIAL_COUNT] * w[DV_BLOB_HDR_MATERIAL_WORDS];
     stats->bytes_leaves = 4u * (uint64_t)w[DV_BLOB_HDR_LEAVES_WORDS];
@@ -49,11 +49,12 @@ dacvox_status dacvox_blob_get_stats(const uint32_t *words, size_t num_words, dac
         (void)dv_dac_validate(w, num_words, dd, DV_DAC_NO_BOUND, &first, &extent, NULL);
         l->nodes = rd.count;
         l->pointers = rd.ones;
-        l->targets = w[w[DV_BLOB_HDR_DIR_OFFSET] + k * w[DV_BLOB_HDR_DIR_RECORD_WORDS] + DV_BLOB_DIR_TARGETS];
+        l->targets = dv_blob_record(w, k, DV_BLOB_DIR_TARGETS);
+        l->unique = dv_blob_record(w, k, DV_BLOB_DIR_UNIQUE);
         l->dac_levels = dv_dac_desc_levels(dd);
         l->encoding = l->dac_levels > 1 ? DACVOX_BLOB_DAC : DACVOX_BLOB_PLAIN;
         for (i = 0; i < 8; i++) l->dac_widths[i] = (uint8_t)dv_dac_desc_width(dd, i);
-        l->masks_rank_bytes = 4u * dv_rank_words(rd.count);
+        l->masks_rank_bytes = 4u * dv_rank_words(rd.count) * (l->unique ? 2u : 1u);
         l->pointer_bytes = 4u * (uint64_t)extent;
         stats->nodes_total += l->nodes;
         stats->pointers_total += l->pointers;

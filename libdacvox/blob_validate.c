@@ -10,7 +10,7 @@
 #include <string.h>
 
 #define MAX_INNER (DACVOX_DAG_MAX_LEVELS - 1)
-#define MAX_SPANS (2 * MAX_INNER + 3)
+#define MAX_SPANS (3 * MAX_INNER + 3)
 
 /* Error at word `word` (reported as a byte offset) of section `where`. */
 #define FAIL_AT(status, where, word, ...) dv_error(err, status, where, (uint64_t)(word) * 4u, __VA_ARGS__)
@@ -117,7 +117,7 @@ static dacvox_status check_frame(checker *c, dacvox_error *err)
 
     c->flags = w[DV_BLOB_HDR_FLAGS];
     c->inner = w[DV_BLOB_HDR_INNER_LEVELS];
-    c->dir = w[DV_BLOB_HDR_DIR_OFFSET];
+    c->dir = hw;
     c->rec_words = w[DV_BLOB_HDR_DIR_RECORD_WORDS];
     c->payload = w[DV_BLOB_HDR_PAYLOAD_OFFSET];
     if (c->known && (c->flags & ~DV_BLOB_FLAGS_KNOWN))
@@ -126,9 +126,6 @@ static dacvox_status check_frame(checker *c, dacvox_error *err)
     if (c->inner > MAX_INNER)
         return INVALID_AT("header", DV_BLOB_HDR_INNER_LEVELS, "%lu inner levels: at most %d",
                           (unsigned long)c->inner, MAX_INNER);
-    if (c->known ? c->dir != hw : c->dir < hw)
-        return INVALID_AT("header", DV_BLOB_HDR_DIR_OFFSET, "directory at word %lu, expected right after the header "
-                          "(word %lu)", (unsigned long)c->dir, (unsigned long)hw);
     if (c->known ? c->rec_words != DV_BLOB_DIR_RECORD_WORDS : c->rec_words < DV_BLOB_DIR_RECORD_WORDS)
         return INVALID_AT("header", DV_BLOB_HDR_DIR_RECORD_WORDS, "directory records of %lu words, expected %u",
                           (unsigned long)c->rec_words, DV_BLOB_DIR_RECORD_WORDS);
@@ -173,9 +170,6 @@ static dacvox_status check_scene(checker *c, dacvox_error *err)
     if (c->inline_masks && (!c->geometry || c->leaf_log2 != 1 || c->inner == 0))
         return INVALID_AT("header", DV_BLOB_HDR_FLAGS, "inline leaf masks need a non-empty geometry-only blob with "
                           "2^3 leaves");
-    if (c->known)
-        for (i = DV_BLOB_HDR_RESERVED; i < DV_BLOB_HEADER_WORDS; i++)
-            if (w[i]) return INVALID_AT("header", i, "reserved header word %lu is not zero", (unsigned long)i);
     if (voxels == 0) {
         for (i = DV_BLOB_HDR_ORIGIN; i < DV_BLOB_HDR_BBOX_MAX + 3u; i++)
             if (w[i]) return INVALID_AT("header", i, "empty scene with a non-zero origin or box word");
@@ -220,68 +214,91 @@ static dacvox_status check_section(checker *c, const char *where, uint32_t at_wo
     return DACVOX_OK;
 }
 
+/* A rank directory of level k: placed on its line, consistent, inside the payload. */
+static dacvox_status check_rank(checker *c, uint32_t k, uint32_t at, dv_rank_desc d, const char *what,
+                                dacvox_error *err)
+{
+    dacvox_status st;
+    if (!dv_blob_rank_placed(d.base, d.count))
+        return INVALID_AT(level_where(c, k), at, "%s at word %lu: a 45-node group would cross a 64-byte line", what,
+                          (unsigned long)d.base);
+    if ((st = dv_rank_validate(c->w, c->total, d, err)) != DACVOX_OK) return relabel(c, err, st, k, what);
+    return check_section(c, level_where(c, k), at, d.base, dv_rank_words(d.count), err);
+}
+
+/* The record's counts against each other and against the levels around it. */
+static dacvox_status check_record(checker *c, uint32_t k, uint32_t prev_pointers, dacvox_error *err)
+{
+    const uint32_t *rec = c->w + c->dir + (size_t)k * c->rec_words;
+    uint32_t at = c->dir + k * c->rec_words;
+    uint32_t nodes = rec[DV_BLOB_DIR_NODES], pointers = rec[DV_BLOB_DIR_POINTERS], targets = rec[DV_BLOB_DIR_TARGETS];
+    uint32_t shared = rec[DV_BLOB_DIR_SHARED], unique = rec[DV_BLOB_DIR_UNIQUE];
+    uint32_t want_targets = k + 1 < c->inner ? c->w[at + c->rec_words + DV_BLOB_DIR_NODES]
+                                             : c->inline_masks ? 256u : c->leaf_count;
+    uint32_t dac_levels = dv_dac_desc_levels(dv_blob_dac_desc(c->w, k));
+    const char *where = level_where(c, k);
+    if (nodes == 0 || (k == 0 && nodes != 1) || nodes > prev_pointers)
+        return INVALID_AT(where, at + DV_BLOB_DIR_NODES, "%lu nodes (level 0 has 1; a level has 1 to as many as the "
+                          "%lu pointers above it)", (unsigned long)nodes, (unsigned long)prev_pointers);
+    if (pointers < nodes || (uint64_t)pointers > 8u * (uint64_t)nodes)
+        return INVALID_AT(where, at + DV_BLOB_DIR_POINTERS, "%lu children for %lu nodes (1 to 8 per node)",
+                          (unsigned long)pointers, (unsigned long)nodes);
+    if (targets != want_targets)
+        return INVALID_AT(where, at + DV_BLOB_DIR_TARGETS, "children index %lu entries, the level below has %lu",
+                          (unsigned long)targets, (unsigned long)want_targets);
+    if ((uint64_t)shared + unique != targets || unique > pointers || (c->inline_masks && k + 1 == c->inner && unique))
+        return INVALID_AT(where, at + DV_BLOB_DIR_SHARED, "%lu shared and %lu unique entries for %lu targets and %lu "
+                          "children", (unsigned long)shared, (unsigned long)unique, (unsigned long)targets,
+                          (unsigned long)pointers);
+    if ((unique == 0) != (rec[DV_BLOB_DIR_UNIQUE_RANK_BASE] == 0))
+        return INVALID_AT(where, at + DV_BLOB_DIR_UNIQUE_RANK_BASE, "unique-mask directory at word %lu for %lu unique "
+                          "children (it exists exactly when some are)", (unsigned long)rec[DV_BLOB_DIR_UNIQUE_RANK_BASE],
+                          (unsigned long)unique);
+    if (rec[DV_BLOB_DIR_ENCODING] != (dac_levels > 1 ? DV_BLOB_ENCODING_DAC : DV_BLOB_ENCODING_PLAIN))
+        return INVALID_AT(where, at + DV_BLOB_DIR_ENCODING, "encoding %lu does not match %lu DAC levels (1 plain: 0 or "
+                          "1 level, 2 DAC: 2 or more)", (unsigned long)rec[DV_BLOB_DIR_ENCODING],
+                          (unsigned long)dac_levels);
+    return DACVOX_OK;
+}
+
 static dacvox_status check_levels(checker *c, dacvox_error *err)
 {
     const uint32_t *w = c->w;
     uint32_t k, prev_pointers = 1;
     for (k = 0; k < c->inner; k++) {
-        const uint32_t *rec = w + c->dir + (size_t)k * c->rec_words;
-        uint32_t at = c->dir + k * c->rec_words, node, dac_levels;
-        uint32_t nodes = rec[DV_BLOB_DIR_NODES], pointers = rec[DV_BLOB_DIR_POINTERS], targets = rec[DV_BLOB_DIR_TARGETS];
-        uint32_t want_targets = k + 1 < c->inner ? w[c->dir + (k + 1) * c->rec_words + DV_BLOB_DIR_NODES]
-                                                 : c->inline_masks ? 256u : c->leaf_count;
-        const char *where = level_where(c, k);
-        dv_rank_desc rd = dv_blob_rank_desc(w, k);
+        uint32_t at = c->dir + k * c->rec_words, node, i;
+        dv_rank_desc rd = dv_blob_rank_desc(w, k), ud = dv_blob_unique_rank_desc(w, k);
         dv_dac_desc dd = dv_blob_dac_desc(w, k);
+        uint32_t shared = dv_blob_record(w, k, DV_BLOB_DIR_SHARED);
         size_t first, extent;
         dacvox_status st;
-        if (nodes == 0 || (k == 0 && nodes != 1) || nodes > prev_pointers)
-            return INVALID_AT(where, at + DV_BLOB_DIR_NODES, "%lu nodes (level 0 has 1; a level has 1 to as many as "
-                              "the %lu pointers above it)", (unsigned long)nodes, (unsigned long)prev_pointers);
-        if (pointers < nodes || (uint64_t)pointers > 8u * (uint64_t)nodes)
-            return INVALID_AT(where, at + DV_BLOB_DIR_POINTERS, "%lu pointers for %lu nodes (1 to 8 per node)",
-                              (unsigned long)pointers, (unsigned long)nodes);
-        if (targets != want_targets)
-            return INVALID_AT(where, at + DV_BLOB_DIR_TARGETS, "pointers target %lu entries, the level below has %lu",
-                              (unsigned long)targets, (unsigned long)want_targets);
-        dac_levels = dv_dac_desc_levels(dd);
-        if (rec[DV_BLOB_DIR_ENCODING] != (dac_levels > 1 ? DV_BLOB_ENCODING_DAC : DV_BLOB_ENCODING_PLAIN))
-            return INVALID_AT(where, at + DV_BLOB_DIR_ENCODING, "encoding %lu does not match %lu DAC levels (1 plain: "
-                              "0 or 1 level, 2 DAC: 2 or more)", (unsigned long)rec[DV_BLOB_DIR_ENCODING],
-                              (unsigned long)dac_levels);
-        if (rd.base % DV_BLOB_RANK_ALIGN_WORDS)
-            return INVALID_AT(where, at + DV_BLOB_DIR_RANK_BASE, "rank directory base %lu is not a multiple of %u words",
-                              (unsigned long)rd.base, DV_BLOB_RANK_ALIGN_WORDS);
-        if ((st = dv_rank_validate(w, c->total, rd, err)) != DACVOX_OK)
-            return relabel(c, err, st, k, "rank directory");
-        for (node = 0; node < nodes; node++) {
-            uint32_t mask, base;
-            dv_rank_mask_and_base(w, rd, node, &mask, &base);
-            if (mask == 0)
-                return INVALID_AT(where, rd.base + node / DV_RANK_GROUP_NODES * DV_RANK_GROUP_WORDS,
-                                  "node %lu has no child", (unsigned long)node);
-        }
-        if ((st = dv_dac_validate(w, c->total, dd, targets, &first, &extent, err)) != DACVOX_OK)
-            return relabel(c, err, st, k, "pointers");
-        if (c->inline_masks && k + 1 == c->inner) {
-            uint32_t i;
-            for (i = 0; i < pointers; i++)
-                if (dv_dac_get(w, dd, i) == 0) return INVALID_AT(where, dd.base, "inline leaf mask %lu is empty",
-                                                                 (unsigned long)i);
-        }
-        if ((st = check_section(c, where, at + DV_BLOB_DIR_RANK_BASE, rd.base,
-                                dv_rank_words(nodes), err)) != DACVOX_OK ||
-            (st = check_section(c, where, at + DV_BLOB_DIR_DAC_BASE, first, extent, err)) != DACVOX_OK)
+        if ((st = check_record(c, k, prev_pointers, err)) != DACVOX_OK ||
+            (st = check_rank(c, k, at + DV_BLOB_DIR_RANK_BASE, rd, "rank directory", err)) != DACVOX_OK ||
+            (ud.ones && (st = check_rank(c, k, at + DV_BLOB_DIR_UNIQUE_RANK_BASE, ud, "unique-mask directory", err)) !=
+                            DACVOX_OK))
             return st;
-        prev_pointers = pointers;
+        for (node = 0; node < rd.count; node++) {
+            uint32_t mask, base, umask = 0, ubase;
+            dv_rank_mask_and_base(w, rd, node, &mask, &base);
+            if (ud.ones) dv_rank_mask_and_base(w, ud, node, &umask, &ubase);
+            if (mask == 0 || (umask & ~mask))
+                return INVALID_AT(level_where(c, k), rd.base + node / DV_RANK_GROUP_NODES * DV_RANK_GROUP_WORDS,
+                                  "node %lu: child mask %02lx, unique mask %02lx (a node has a child; its unique "
+                                  "children are children)", (unsigned long)node, (unsigned long)mask,
+                                  (unsigned long)umask);
+        }
+        /* stored pointers index the shared entries; unique ones are shared + urank < targets */
+        if ((st = dv_dac_validate(w, c->total, dd, shared, &first, &extent, err)) != DACVOX_OK)
+            return relabel(c, err, st, k, "pointers");
+        if (c->inline_masks && k + 1 == c->inner)
+            for (i = 0; i < dd.count; i++)
+                if (dv_dac_get(w, dd, i) == 0)
+                    return INVALID_AT(level_where(c, k), dd.base, "inline leaf mask %lu is empty", (unsigned long)i);
+        if ((st = check_section(c, level_where(c, k), at + DV_BLOB_DIR_DAC_BASE, first, extent, err)) != DACVOX_OK)
+            return st;
+        prev_pointers = rd.ones;
     }
     return DACVOX_OK;
-}
-
-static uint32_t leaf_bytes(const checker *c)
-{
-    if (c->geometry) return c->leaf_log2 == 1 ? 1u : 8u;
-    return c->leaf_log2 == 1 ? 8u : 64u;
 }
 
 static uint8_t byte_at(const uint32_t *w, uint64_t base, uint64_t b) { return (uint8_t)(w[base + b / 4] >> (8u * (b % 4))); }
@@ -290,8 +307,8 @@ static dacvox_status check_leaves(checker *c, dacvox_error *err)
 {
     const uint32_t *w = c->w;
     uint64_t first = w[DV_BLOB_HDR_LEAVES_OFFSET], words = w[DV_BLOB_HDR_LEAVES_WORDS];
-    uint64_t bytes = (uint64_t)c->leaf_count * leaf_bytes(c), b;
-    uint32_t lb = leaf_bytes(c), leaf;
+    uint32_t lb = dv_blob_leaf_bytes(c->leaf_log2, c->geometry), leaf;
+    uint64_t bytes = (uint64_t)c->leaf_count * lb, b;
     dacvox_status st;
     if (c->leaf_count == 0) {
         if (first || words)
@@ -302,9 +319,9 @@ static dacvox_status check_leaves(checker *c, dacvox_error *err)
         return INVALID_AT("leaves", DV_BLOB_HDR_LEAVES_WORDS, "%llu words for %lu leaves of %lu bytes (need %llu)",
                           (unsigned long long)words, (unsigned long)c->leaf_count, (unsigned long)lb,
                           (unsigned long long)((bytes + 3) / 4));
-    if (first % DV_BLOB_LEAVES_ALIGN_WORDS)
-        return INVALID_AT("leaves", DV_BLOB_HDR_LEAVES_OFFSET, "leaf table at word %llu is not on a %u-word boundary",
-                          (unsigned long long)first, DV_BLOB_LEAVES_ALIGN_WORDS);
+    if (first % dv_blob_leaf_align(lb))
+        return INVALID_AT("leaves", DV_BLOB_HDR_LEAVES_OFFSET, "leaf table at word %llu is not on a %lu-word boundary",
+                          (unsigned long long)first, (unsigned long)dv_blob_leaf_align(lb));
     if ((st = check_section(c, "leaves", DV_BLOB_HDR_LEAVES_OFFSET, first, words, err)) != DACVOX_OK) return st;
     for (leaf = 0; leaf < c->leaf_count; leaf++) {
         uint64_t at = (uint64_t)leaf * lb;

@@ -41,31 +41,40 @@ extern "C" {
 #define DACVOX_BLOB_FORMAT_MAJOR 1
 #define DACVOX_BLOB_FORMAT_MINOR 0
 
-/* Size in bits a pointer access is worth, per expected 32-bit read: the cost model's default
- * (see dacvox_blob_options.read_cost). Chosen so the blob stays within 1% of its smallest size
- * on the shared corpus while levels where DAC saves under about a bit per pointer stay plain. */
-#define DACVOX_BLOB_DEFAULT_READ_COST 1.0
+/* The cost model's default price of one expected 32-bit read per child fetch, in bits per
+ * pointer (see dacvox_blob_options.read_cost). On the shared corpus it keeps the blobs within
+ * 1.2% of their smallest size (read_cost 0) while cutting the expected reads per child fetch
+ * by a fifth (6.1 -> 5.0 in geometry-only blobs); docs/FORMAT.md has the whole curve. */
+#define DACVOX_BLOB_DEFAULT_READ_COST 0.25
 
-/* How the last inner level of a geometry-only blob with 2^3 leaves refers to its leaves. */
-typedef enum dacvox_blob_leaf_masks {
-    DACVOX_BLOB_LEAF_MASKS_AUTO = 0,  /* whichever the cost model finds cheaper (default) */
-    DACVOX_BLOB_LEAF_MASKS_TABLE = 1, /* pointers index a table of 1-byte leaves */
-    DACVOX_BLOB_LEAF_MASKS_INLINE = 2 /* pointers are the 8-bit leaf masks themselves */
-} dacvox_blob_leaf_masks;
+/* A layout choice the encoder makes per blob or per level: by the cost model, or forced. */
+typedef enum dacvox_blob_choice {
+    DACVOX_BLOB_AUTO = 0,   /* whichever the cost model finds cheaper (default) */
+    DACVOX_BLOB_NEVER = 1,
+    DACVOX_BLOB_ALWAYS = 2  /* wherever possible */
+} dacvox_blob_choice;
 
 typedef struct dacvox_blob_options {
     size_t struct_size;                /* sizeof(dacvox_blob_options) */
     const dacvox_allocator *allocator; /* NULL: malloc/free; the blob words are made with it */
-    /* Cost model: each inner level's pointers are stored in the encoding that minimises
-     *     size in bits + read_cost * pointers * expected 32-bit reads per pointer access,
-     * chosen among the plain fixed-width array and the optimal DACs of 2..dac_max_levels
-     * levels. read_cost = 0 gives the smallest blob; a large value favours plain arrays
-     * (1-2 reads per access) over DACs (3-4 reads, more when a value continues). >= 0, finite. */
+    /* Cost model, per inner level: the encoding that minimises
+     *     size in bits + read_cost * pointers * expected 32-bit reads per child fetch
+     * among the plain fixed-width array and the optimal DACs of 2..dac_max_levels levels, with
+     * or without a stored pointer for singly referenced children (unique_children). read_cost 0
+     * gives the smallest blob; a large one favours plain arrays (1-2 reads per fetch) over
+     * DACs (3-4, more when a value continues). Finite, >= 0. */
     double read_cost;
     uint32_t dac_max_levels;           /* 1..8 DAC levels at most (1 = always plain), default 8 */
-    int force_plain;                   /* nonzero: every level plain (tests, baselines) */
-    int force_dac;                     /* nonzero: every level the smallest DAC, ignoring reads */
-    dacvox_blob_leaf_masks leaf_masks; /* geometry-only 2^3 blobs only; others ignore AUTO/TABLE */
+    int force_plain;                   /* nonzero: every level's DAC is one plain level */
+    int force_dac;                     /* nonzero: every level the smallest DAC, whatever its reads */
+    /* Children referenced once need no stored pointer: their index follows from a second rank
+     * directory over "unique" bits (docs/FORMAT.md). AUTO: where the cost model prefers it. */
+    dacvox_blob_choice unique_children;
+    /* Geometry-only blobs with 2^3 leaves: the last level's pointers may be the 8-bit leaf masks
+     * themselves instead of indices into a leaf table. ALWAYS on another kind of DAG is
+     * INVALID_ARGUMENT; other blobs ignore AUTO and NEVER. */
+    dacvox_blob_choice leaf_masks_inline;
+    int keep_all_materials;            /* nonzero: store every material given (see encode) */
     int omit_checksums;                /* nonzero: CRC words zero and the flag clear */
 } dacvox_blob_options;
 
@@ -74,8 +83,11 @@ DACVOX_API void dacvox_blob_options_defaults(dacvox_blob_options *options);
 /* Encodes a DAG (2^3 or 4^3 leaves; leaf side 1 is INVALID_ARGUMENT) into a new blob.
  * palette: 256 entries (entry c = colour of index c) or NULL. A colour blob always carries a
  * palette (NULL: MagicaVoxel's default palette); a geometry-only blob carries one only when
- * given. materials: num_materials records (NULL when 0), palette indices distinct; their
- * properties (strings) are not stored. options may be NULL (defaults).
+ * given. materials: num_materials records (NULL when 0), palette indices distinct, types known.
+ * Stored are those of colours the blob uses whose type is not diffuse (an index without a
+ * record is plain diffuse: MagicaVoxel writes a MATL for every index, with parameters a diffuse
+ * surface ignores), or all of them with keep_all_materials; their properties (strings) are
+ * not stored. options may be NULL (defaults).
  * On success *words (allocated with options->allocator; free with dacvox_free) holds *num_words
  * words; the same DAG and arguments always give the same bytes. The blob's exact size is only
  * known once each level's widths are planned, so the encoder allocates it rather than taking a
@@ -127,10 +139,11 @@ typedef struct dacvox_blob_level_stats {
     uint32_t nodes;                /* unique nodes of this inner level */
     uint32_t pointers;             /* child pointers (set mask bits) */
     uint32_t targets;              /* what they index: next level's nodes, leaves, or 256 masks */
-    dacvox_blob_encoding encoding;
-    uint32_t dac_levels;           /* 0 (every pointer is 0) .. 8 */
+    uint32_t unique;               /* children found without a stored pointer (referenced once) */
+    dacvox_blob_encoding encoding; /* of the stored pointers (pointers - unique of them) */
+    uint32_t dac_levels;           /* 0 (every stored pointer is 0) .. 8 */
     uint8_t dac_widths[8];         /* chunk bits of each DAC level */
-    uint64_t masks_rank_bytes;     /* child masks + rank directory */
+    uint64_t masks_rank_bytes;     /* child masks + rank directory (+ unique masks + theirs) */
     uint64_t pointer_bytes;        /* the pointer array or DAC, its small tables included */
 } dacvox_blob_level_stats;
 
