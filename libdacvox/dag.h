@@ -29,6 +29,7 @@
 #include "util.h"
 
 #define DV_NONE UINT32_MAX
+#define DV_LEAF_MAX_WORDS 16u /* words of the largest leaf record: a 4^3 colour leaf */
 
 /* Counting allocator: wraps the caller's allocator, tracks the bytes live and their peak, and
  * refuses (returns NULL) any allocation that would take live above limit, noting that it did so

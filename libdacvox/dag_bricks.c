@@ -248,6 +248,113 @@ dacvox_status dacvox_dag_builder_add_uniform(dacvox_dag_builder *bd, int32_t x0,
     return s == DACVOX_OK ? s : dv_build_report(&bd->build, s, err, "brick");
 }
 
+/* Interns the DAG sub (origin at the brick's corner, voxels inside the brick) into the tables:
+ * its depth k is depth levels - sub->levels + k here. Its levels above the brick's cube, if it is
+ * larger than the brick, are a chain through octant 0; below a smaller one, single-child nodes
+ * lead up to the brick's depth. */
+static dacvox_status merge_dag(dacvox_dag_builder *bd, const dv_dag *sub, uint32_t *id, dacvox_error *err)
+{
+    dv_build *b = &bd->build;
+    const dacvox_allocator *a = b->a;
+    uint32_t skip = sub->levels > bd->cube_log2 ? sub->levels - bd->cube_log2 : 0;
+    /* Depth here of the sub-DAG's root cube; it wraps when that cube is larger than the root,
+     * and shift + k is right again (unsigned arithmetic) for every k >= skip used below. */
+    uint32_t shift = b->levels - sub->levels;
+    uint32_t *below, *here, i, k, node;
+    dacvox_status s = DACVOX_OK;
+
+    below = (uint32_t *)dv_alloc_array(a, sub->leaf_count, sizeof(uint32_t));
+    if (!below) return DACVOX_ERROR_OUT_OF_MEMORY;
+    for (i = 0; i < sub->leaf_count && s == DACVOX_OK; i++) {
+        const uint8_t *bytes = sub->leaves + (size_t)i * sub->leaf_bytes;
+        uint32_t rec[DV_LEAF_MAX_WORDS], j;
+        memset(rec, 0, sizeof rec);
+        for (j = 0; j < sub->leaf_bytes; j++) rec[j >> 2] |= (uint32_t)bytes[j] << (8 * (j & 3u));
+        s = dv_node_table_intern(&b->tables[b->leaf_depth], rec, b->leaf_words, &below[i]);
+    }
+    for (k = sub->inner_levels; k-- > skip && s == DACVOX_OK;) {
+        const dv_dag_level *lv = &sub->level[k];
+        here = (uint32_t *)dv_alloc_array(a, lv->count, sizeof(uint32_t));
+        if (!here) {
+            s = DACVOX_ERROR_OUT_OF_MEMORY;
+            break;
+        }
+        for (i = 0; i < lv->count && s == DACVOX_OK; i++) {
+            uint32_t key[9], n = 1, p;
+            key[0] = lv->masks[i];
+            for (p = lv->first[i]; p < lv->first[i + 1]; p++) key[n++] = below[lv->children[p]];
+            s = dv_node_table_intern(&b->tables[shift + k], key, n, &here[i]);
+        }
+        dv_free(a, below);
+        below = here;
+    }
+    if (s != DACVOX_OK) {
+        dv_free(a, below);
+        if (s == DACVOX_ERROR_LIMIT) b->overflow = 1;
+        return s;
+    }
+    /* The node at sub depth skip (the brick's cube or a smaller one) sits at the end of the
+     * octant-0 chain from the sub-DAG's root. */
+    node = 0;
+    for (k = 0; k < skip; k++) {
+        const dv_dag_level *lv = &sub->level[k];
+        if (lv->masks[node] != 1u) {
+            dv_free(a, below);
+            return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "brick", DACVOX_NO_OFFSET,
+                            "the brick DAG has cells outside the brick");
+        }
+        node = lv->children[lv->first[node]];
+    }
+    *id = below[node];
+    dv_free(a, below);
+    for (k = shift + skip; k-- > bd->brick_depth;) {
+        uint32_t key[2] = {1u, *id};
+        s = dv_node_table_intern(&b->tables[k], key, 2, id);
+        if (s != DACVOX_OK) {
+            if (s == DACVOX_ERROR_LIMIT) b->overflow = 1;
+            return s;
+        }
+    }
+    return DACVOX_OK;
+}
+
+dacvox_status dacvox_dag_builder_add_dag(dacvox_dag_builder *bd, int32_t x0, int32_t y0, int32_t z0,
+                                         const dacvox_dag *brick, dacvox_error *err)
+{
+    const int32_t p[3] = {x0, y0, z0};
+    uint64_t code;
+    uint32_t id, lo[3], hi[3];
+    int cut, axis;
+    dacvox_status s;
+
+    if (!bd || !brick)
+        return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "brick", DACVOX_NO_OFFSET, "builder or brick DAG is NULL");
+    if (!bd->open) return closed(err);
+    s = brick_at(bd, x0, y0, z0, &code, &cut, err);
+    if (s != DACVOX_OK) return s;
+    if (brick->leaf_log2 != bd->dag->leaf_log2 || brick->geometry_only != bd->dag->geometry_only)
+        return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "brick", DACVOX_NO_OFFSET,
+                        "the brick DAG has leaf side %lu %s, the builder leaf side %lu %s",
+                        (unsigned long)brick->leaf_side, brick->geometry_only ? "geometry" : "colour",
+                        (unsigned long)bd->dag->leaf_side, bd->dag->geometry_only ? "geometry" : "colour");
+    if (brick->voxel_count == 0) return DACVOX_OK;
+    brick_box(bd, p, lo, hi);
+    for (axis = 0; axis < 3; axis++) {
+        if (brick->origin[axis] != p[axis])
+            return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "brick", DACVOX_NO_OFFSET,
+                            "the brick DAG's origin (%ld, %ld, %ld) is not the brick corner (%ld, %ld, %ld)",
+                            (long)brick->origin[0], (long)brick->origin[1], (long)brick->origin[2], (long)x0,
+                            (long)y0, (long)z0);
+        if ((int64_t)brick->bbox_max[axis] > (int64_t)p[axis] + hi[axis])
+            return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "brick", DACVOX_NO_OFFSET,
+                            "the brick DAG has cells outside the brick or the extent");
+    }
+    bd->dag->meter.refused = 0;
+    s = merge_dag(bd, brick, &id, err);
+    if (s == DACVOX_OK) s = push_brick(bd, code, id);
+    return s == DACVOX_OK ? s : dv_build_report(&bd->build, s, err, "brick");
+}
+
 dacvox_status dacvox_dag_builder_finish(dacvox_dag_builder *bd, dacvox_dag **out, dacvox_error *err)
 {
     dv_dag *dag;

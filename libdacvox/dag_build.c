@@ -6,8 +6,6 @@
 
 #include <string.h>
 
-#define DV_LEAF_MAX_WORDS 16u /* a 4^3 colour leaf */
-
 dacvox_status dv_build_init(dv_build *b, dv_dag *dag)
 {
     uint32_t d, depths;

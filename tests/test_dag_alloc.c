@@ -1,7 +1,7 @@
 /* Allocation failure and memory limits: failing the Nth allocation of a small build, for every N,
- * gives DACVOX_ERROR_OUT_OF_MEMORY and leaks nothing; a brick add that fails leaves the builder
- * able to go on and still reach the right DAG; max_memory gives DACVOX_ERROR_LIMIT and bounds
- * the peak. */
+ * gives DACVOX_ERROR_OUT_OF_MEMORY and leaks nothing; a brick add of any kind (brick DAGs too)
+ * that fails leaves the builder able to go on and still reach the right DAG; max_memory gives
+ * DACVOX_ERROR_LIMIT and bounds the peak. */
 #include "test_dag_ref.h"
 
 #include <stdlib.h>
@@ -66,8 +66,12 @@ static void voxel_build_failures(const dacvox_voxel *v, size_t n)
     }
 }
 
+/* A brick DAG for the corner (0, 0, 8), cut by the extent to z = 8: built beforehand, merged
+ * by run_bricks. */
+static dacvox_dag *corner_dag;
+
 /* The brick sequence of the builder test below: dense, sparse, uniform, uniform cut by the
- * extent, dense cut by the extent; extent 20 x 17 x 9 with bricks of 8. */
+ * extent, dense cut by the extent, a brick DAG; extent 20 x 17 x 9 with bricks of 8. */
 static dacvox_status run_bricks(dacvox_dag_builder *bd, const uint8_t *dense, const dacvox_voxel *sparse, size_t ns,
                                 int step)
 {
@@ -76,10 +80,11 @@ static dacvox_status run_bricks(dacvox_dag_builder *bd, const uint8_t *dense, co
     case 1: return dacvox_dag_builder_add_sparse(bd, 8, 0, 0, sparse, ns, NULL);
     case 2: return dacvox_dag_builder_add_uniform(bd, 0, 8, 0, 4, NULL);
     case 3: return dacvox_dag_builder_add_uniform(bd, 16, 16, 8, 5, NULL);
-    default: return dacvox_dag_builder_add_dense(bd, 16, 0, 8, dense, NULL);
+    case 4: return dacvox_dag_builder_add_dense(bd, 16, 0, 8, dense, NULL);
+    default: return dacvox_dag_builder_add_dag(bd, 0, 0, 8, corner_dag, NULL);
     }
 }
-#define BRICK_STEPS 5
+#define BRICK_STEPS 6
 
 static void builder_failures(void)
 {
@@ -96,6 +101,16 @@ static void builder_failures(void)
     for (i = 0; i < sizeof dense; i++) dense[i] = (uint8_t)(i % 7 == 0 ? 0 : 1 + i % 3);
     for (i = 0; i < 40; i++) sparse[ns++] = vox(8 + (int32_t)(i % 8), (int32_t)(i / 8), (int32_t)(i % 5), (uint8_t)(1 + i % 2));
     dacvox_build_options_defaults(&o);
+    {
+        const int32_t clo[3] = {0, 0, 8}, chi[3] = {7, 7, 8};
+        dacvox_dag_builder *sub = NULL;
+        CHECK_STATUS(dacvox_dag_builder_create(clo, chi, 8, &o, &sub, NULL), DACVOX_OK);
+        if (sub) {
+            CHECK_STATUS(dacvox_dag_builder_add_dense(sub, 0, 0, 8, dense, NULL), DACVOX_OK);
+            CHECK_STATUS(dacvox_dag_builder_finish(sub, &corner_dag, NULL), DACVOX_OK);
+            dacvox_dag_builder_destroy(sub);
+        }
+    }
     CHECK_STATUS(dacvox_dag_builder_create(lo, hi, 8, &o, &bd, NULL), DACVOX_OK);
     for (step = 0; bd && step < BRICK_STEPS; step++) CHECK_STATUS(run_bricks(bd, dense, sparse, ns, step), DACVOX_OK);
     if (bd) CHECK_STATUS(dacvox_dag_builder_finish(bd, &good, NULL), DACVOX_OK);
@@ -137,6 +152,7 @@ static void builder_failures(void)
     }
     CHECK(finished);
     dacvox_dag_destroy(good);
+    dacvox_dag_destroy(corner_dag);
 }
 
 /* dacvox_dag_build_bricks and the reference decoder under failing allocations. */

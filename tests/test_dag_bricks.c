@@ -83,6 +83,12 @@ static void options_for(dacvox_build_options *o, uint32_t leaf_side, int geometr
     o->geometry_only = geometry_only;
 }
 
+/* The kind of the builder under test (the brick DAGs of case 3 must match it), and a forced
+ * choice of how add_brick adds (-1: random). */
+static uint32_t current_leaf_side;
+static int current_geometry;
+static int force_case = -1;
+
 /* Adds the brick at corner p in a randomly chosen but equivalent form. */
 static dacvox_status add_brick(dacvox_dag_builder *bd, const scene *s, const int32_t p[3], uint32_t side, tu_rng *r)
 {
@@ -104,7 +110,29 @@ static dacvox_status add_brick(dacvox_dag_builder *bd, const scene *s, const int
         /* Cells outside the extent are dropped by the builder: put junk there. */
         dense[i] = in ? c : (uint8_t)(tu_rng_below(r, 2) ? 0 : 99);
     }
-    switch (tu_rng_below(r, 3)) {
+    switch (force_case >= 0 ? (uint32_t)force_case : tu_rng_below(r, 4)) {
+    case 3: {
+        /* Built on its own, as a worker would: a builder over the brick's part of the extent. */
+        dacvox_build_options o;
+        dacvox_dag_builder *sub = NULL;
+        dacvox_dag *dag = NULL;
+        int32_t hi[3];
+        int a;
+        for (a = 0; a < 3; a++) {
+            int64_t end = (int64_t)p[a] + side - 1, last = (int64_t)s->lo[a] + s->size[a] - 1;
+            hi[a] = (int32_t)(end < last ? end : last);
+        }
+        dacvox_build_options_defaults(&o);
+        o.leaf_side = current_leaf_side;
+        o.geometry_only = current_geometry;
+        st = dacvox_dag_builder_create(p, hi, side, &o, &sub, NULL);
+        if (st == DACVOX_OK) st = dacvox_dag_builder_add_dense(sub, p[0], p[1], p[2], dense, NULL);
+        if (st == DACVOX_OK) st = dacvox_dag_builder_finish(sub, &dag, NULL);
+        if (st == DACVOX_OK) st = dacvox_dag_builder_add_dag(bd, p[0], p[1], p[2], dag, NULL);
+        dacvox_dag_destroy(dag);
+        dacvox_dag_builder_destroy(sub);
+        break;
+    }
     case 0:
         if (uniform) {
             st = dacvox_dag_builder_add_uniform(bd, p[0], p[1], p[2], first, NULL);
@@ -154,6 +182,8 @@ static void check_bricks(const scene *s, uint32_t side, uint32_t leaf_side, int 
     dacvox_error e;
 
     options_for(&o, leaf_side, geometry_only);
+    current_leaf_side = leaf_side;
+    current_geometry = geometry_only;
     for (a = 0; a < 3; a++) {
         hi[a] = s->lo[a] + (int32_t)s->size[a] - 1;
         per[a] = (s->size[a] + side - 1) / side;
@@ -206,6 +236,31 @@ static void check_bricks(const scene *s, uint32_t side, uint32_t leaf_side, int 
     dacvox_dag_destroy(from_voxels);
     free(order);
     free(v);
+}
+
+/* Every brick as a DAG of its own: corner bricks cut small on every axis have a root cube below
+ * the brick's, so the merge wraps them in single-child nodes. */
+static void all_bricks_as_dags(tu_rng *r)
+{
+    scene s;
+    uint32_t leaf;
+    s.lo[0] = -40;
+    s.lo[1] = 7;
+    s.lo[2] = 1000;
+    s.size[0] = 20;
+    s.size[1] = 21;
+    s.size[2] = 19;
+    s.grid = (uint8_t *)malloc(20 * 21 * 19);
+    force_case = 3;
+    for (leaf = 1; leaf <= 4; leaf *= 2) {
+        size_t i;
+        for (i = 0; i < 20 * 21 * 19; i++) s.grid[i] = (uint8_t)(tu_rng_below(r, 3) ? 0 : 1 + tu_rng_below(r, 2));
+        s.grid[0] = 1;
+        s.grid[20 * 21 * 19 - 1] = 2;
+        check_bricks(&s, 16, leaf, leaf == 2, r);
+    }
+    force_case = -1;
+    free(s.grid);
 }
 
 static void random_brick_scenes(tu_rng *r)
@@ -445,6 +500,44 @@ static void misuse(void)
     dacvox_dag_builder_destroy(bd);
     dacvox_dag_builder_destroy(NULL);
 
+    /* Brick DAGs that do not fit: another origin, another kind, cells outside the extent. */
+    bd = NULL;
+    CHECK_STATUS(dacvox_dag_builder_create(lo, hi, 16, &o, &bd, &e), DACVOX_OK);
+    if (bd) {
+        const int32_t wide_lo[3] = {16, 16, 0}, wide_hi[3] = {31, 31, 31};
+        dacvox_dag_builder *sub = NULL;
+        dacvox_dag *brick = NULL, *geo = NULL, *empty = NULL;
+        dacvox_build_options og;
+        v[0] = vox(17, 18, 3, 5);
+        v[1] = vox(20, 20, 20, 6); /* z = 20 is outside the extent (z <= 15) */
+        CHECK_STATUS(dacvox_dag_builder_create(wide_lo, wide_hi, 16, &o, &sub, &e), DACVOX_OK);
+        if (sub) {
+            CHECK_STATUS(dacvox_dag_builder_add_sparse(sub, 16, 16, 0, v, 1, &e), DACVOX_OK);
+            CHECK_STATUS(dacvox_dag_builder_add_sparse(sub, 16, 16, 16, v + 1, 1, &e), DACVOX_OK);
+            CHECK_STATUS(dacvox_dag_builder_finish(sub, &brick, &e), DACVOX_OK);
+            dacvox_dag_builder_destroy(sub);
+        }
+        CHECK_STATUS(dacvox_dag_build_voxels(v, 1, &o, &empty, &e), DACVOX_OK); /* origin (17, 18, 3) */
+        options_for(&og, 2, 1);
+        CHECK_STATUS(dacvox_dag_build_voxels(v, 1, &og, &geo, &e), DACVOX_OK);
+        CHECK_STATUS(dacvox_dag_builder_add_dag(bd, 16, 16, 0, brick, &e), DACVOX_ERROR_INVALID_ARGUMENT);
+        CHECK(strstr(e.message, "outside") != NULL);
+        CHECK_STATUS(dacvox_dag_builder_add_dag(bd, 16, 16, 0, empty, &e), DACVOX_ERROR_INVALID_ARGUMENT);
+        CHECK(strstr(e.message, "origin") != NULL);
+        CHECK_STATUS(dacvox_dag_builder_add_dag(bd, 16, 16, 0, geo, &e), DACVOX_ERROR_INVALID_ARGUMENT);
+        CHECK_STATUS(dacvox_dag_builder_add_dag(bd, 16, 16, 0, NULL, &e), DACVOX_ERROR_INVALID_ARGUMENT);
+        CHECK_STATUS(dacvox_dag_builder_add_dag(bd, 8, 16, 0, brick, &e), DACVOX_ERROR_INVALID_ARGUMENT);
+        dacvox_dag_destroy(brick);
+        dacvox_dag_destroy(geo);
+        dacvox_dag_destroy(empty);
+        /* An empty brick DAG adds nothing; a fitting one matches its cells. */
+        brick = NULL;
+        CHECK_STATUS(dacvox_dag_build_voxels(NULL, 0, &o, &brick, &e), DACVOX_OK);
+        CHECK_STATUS(dacvox_dag_builder_add_dag(bd, 16, 16, 0, brick, &e), DACVOX_OK);
+        dacvox_dag_destroy(brick);
+        dacvox_dag_builder_destroy(bd);
+    }
+
     /* No brick at all: the empty DAG, origin at the extent's minimum. */
     bd = NULL;
     CHECK_STATUS(dacvox_dag_builder_create(neg, hi, 8, &o, &bd, &e), DACVOX_OK);
@@ -467,6 +560,7 @@ int main(void)
     tu_rng r;
     tu_rng_seed(&r, 0xB41C5);
     random_brick_scenes(&r);
+    all_bricks_as_dags(&r);
     brick_larger_than_root(&r);
     one_call(&r);
     uniform_bricks();

@@ -5,7 +5,7 @@
  *   1. dacvox_build_options_defaults(&o), then set o.geometry_only, o.leaf_side, ...
  *   2. Either hand over a whole voxel stream:   dacvox_dag_build_voxels()
  *      or stream bricks into a builder:          dacvox_dag_builder_create(), _add_dense/_add_sparse/
- *                                                _add_uniform (any order), _finish(), _destroy()
+ *                                                _add_uniform/_add_dag (any order), _finish(), _destroy()
  *      or let the library drive a brick function: dacvox_dag_build_bricks() (e.g. with
  *                                                dacvox_generate_brick from dacvox/generate.h)
  *   3. Query the DAG (levels, origin, node counts), encode it, then dacvox_dag_destroy().
@@ -119,6 +119,16 @@ DACVOX_API dacvox_status dacvox_dag_builder_add_sparse(dacvox_dag_builder *build
  * FULL brick costs O(levels) the first time a colour is seen, O(1) after; EMPTY costs O(1). */
 DACVOX_API dacvox_status dacvox_dag_builder_add_uniform(dacvox_dag_builder *builder, int32_t x0, int32_t y0,
                                                         int32_t z0, uint8_t fill, dacvox_error *err);
+
+/* A brick given as a DAG built on its own: the merge step of a reduction over bricks. Workers
+ * (threads, processes, Dask or Ray tasks) build the DAGs of disjoint bricks independently, each
+ * with a builder whose extent is its brick (or the part of the brick inside this extent); this
+ * call hash-conses one into the shared tables in O(its nodes). brick must have its origin at
+ * (x0, y0, z0), this builder's leaf side and mode, and its voxels inside the brick and the
+ * extent, else DACVOX_ERROR_INVALID_ARGUMENT. An empty brick DAG adds nothing. brick is only
+ * read, during the call; the result is the same as adding the brick's cells. */
+DACVOX_API dacvox_status dacvox_dag_builder_add_dag(dacvox_dag_builder *builder, int32_t x0, int32_t y0, int32_t z0,
+                                                    const dacvox_dag *brick, dacvox_error *err);
 
 /* Reduces the bricks into the DAG and numbers it canonically. A non-empty brick added twice is
  * DACVOX_ERROR_INVALID_ARGUMENT (found here). After finish, successful or not, the builder only
