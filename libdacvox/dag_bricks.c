@@ -451,14 +451,20 @@ dacvox_status dacvox_dag_build_bricks(const int32_t extent_min[3], const int32_t
     if (!fn) return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "brick", DACVOX_NO_OFFSET, "the brick function is NULL");
     s = dacvox_dag_builder_create(extent_min, extent_max, brick_side, options, &bd, err);
     if (s != DACVOX_OK) return s;
+    for (axis = 0; axis < 3; axis++)
+        per_axis[axis] = ((uint64_t)(bd->ext_max[axis] - bd->ext_min[axis]) + brick_side) / brick_side;
+    total = per_axis[0] * per_axis[1] * per_axis[2]; /* each at most 2^21: no overflow */
+    if (total > DACVOX_BUILD_MAX_BRICKS) {
+        s = dv_error(err, DACVOX_ERROR_LIMIT, "brick", DACVOX_NO_OFFSET,
+                     "the extent holds %llu bricks of side %lu, more than 2^32; choose larger bricks",
+                     (unsigned long long)total, (unsigned long)brick_side);
+        goto done;
+    }
     cells = (uint8_t *)dv_alloc(bd->build.a, (size_t)brick_side * brick_side * brick_side);
     if (!cells) {
         s = dv_build_report(&bd->build, DACVOX_ERROR_OUT_OF_MEMORY, err, "brick");
         goto done;
     }
-    for (axis = 0; axis < 3; axis++)
-        per_axis[axis] = ((uint64_t)(bd->ext_max[axis] - bd->ext_min[axis]) + brick_side) / brick_side;
-    total = per_axis[0] * per_axis[1] * per_axis[2];
     for (k = 0; k < per_axis[2]; k++)
         for (j = 0; j < per_axis[1]; j++)
             for (i = 0; i < per_axis[0]; i++) {

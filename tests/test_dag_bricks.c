@@ -371,6 +371,13 @@ static void one_call(tu_rng *r)
     CHECK_STATUS(dacvox_dag_build_bricks(s.lo, hi, 4, from_grid, &g, &o, &a, &e), DACVOX_ERROR_IO);
     CHECK(a == NULL && ta.live == 0 && strstr(e.message, "brick function") != NULL);
     CHECK_STATUS(dacvox_dag_build_bricks(s.lo, hi, 4, NULL, &g, &o, &a, &e), DACVOX_ERROR_INVALID_ARGUMENT);
+    {
+        /* 2^21 cells a side in bricks of 2: 2^60 brick calls would never end. */
+        const int32_t big_lo[3] = {0, 0, 0}, big_hi[3] = {(1 << 21) - 1, (1 << 21) - 1, (1 << 21) - 1};
+        g.fail_at = 0;
+        CHECK_STATUS(dacvox_dag_build_bricks(big_lo, big_hi, 2, from_grid, &g, &o, &a, &e), DACVOX_ERROR_LIMIT);
+        CHECK(a == NULL && ta.live == 0 && strstr(e.message, "larger bricks") != NULL);
+    }
     free(v);
     free(s.grid);
 }

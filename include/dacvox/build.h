@@ -52,6 +52,8 @@ extern "C" {
 #define DACVOX_BUILD_DEFAULT_MAX_MEMORY ((uint64_t)4 << 30)
 /* Largest brick side a builder accepts (a dense brick is side^3 bytes: 1 GiB). */
 #define DACVOX_BUILD_MAX_BRICK_SIDE 1024u
+/* Most bricks dacvox_dag_build_bricks visits (it calls the brick function for each). */
+#define DACVOX_BUILD_MAX_BRICKS ((uint64_t)1 << 32)
 
 /* Called by dacvox_dag_build_bricks after each brick with the bricks done so far and the
  * total. Return 0 to go on, nonzero to stop the build with DACVOX_ERROR_CANCELLED. */
@@ -142,7 +144,8 @@ DACVOX_API void dacvox_dag_builder_destroy(dacvox_dag_builder *builder);
 /* One call: calls fn once for every brick of the extent (in z, y, x order of their corners)
  * and adds what it answers. fn's DACVOX_BRICK_DENSE must fill all brick_side^3 cells; FULL with
  * fill 0 counts as EMPTY. A status other than DACVOX_OK from fn stops the build with it. After
- * each brick options->progress (if any) may cancel. */
+ * each brick options->progress (if any) may cancel. An extent of more than DACVOX_BUILD_MAX_BRICKS
+ * bricks is DACVOX_ERROR_LIMIT (pick a larger brick side). */
 DACVOX_API dacvox_status dacvox_dag_build_bricks(const int32_t extent_min[3], const int32_t extent_max[3],
                                                  uint32_t brick_side, dacvox_brick_fn fn, void *user,
                                                  const dacvox_build_options *options, dacvox_dag **dag,
