@@ -403,21 +403,15 @@ static inline uint64_t voxel_code(const dacvox_voxel *v, const int64_t corner[3]
     return dv_morton_encode3((uint32_t)(v->x - corner[0]), (uint32_t)(v->y - corner[1]), (uint32_t)(v->z - corner[2]));
 }
 
-/* dv_morton_spread3 of 0..31. */
-static const uint16_t spread5[32] = {
-    0x0000, 0x0001, 0x0008, 0x0009, 0x0040, 0x0041, 0x0048, 0x0049, 0x0200, 0x0201, 0x0208,
-    0x0209, 0x0240, 0x0241, 0x0248, 0x0249, 0x1000, 0x1001, 0x1008, 0x1009, 0x1040, 0x1041,
-    0x1048, 0x1049, 0x1200, 0x1201, 0x1208, 0x1209, 0x1240, 0x1241, 0x1248, 0x1249};
-
 /* The bucket of a voxel: its code's bits [m, m + 11), with m = 3q + rem: the Morton code of the
  * coordinates shifted right by q (at most 5 bits each below the top of the cube), shifted by rem.
  * Cheaper than the whole code, and equal to code >> m, so buckets follow Morton order. */
 static inline size_t bucket_of(const dacvox_voxel *p, const int64_t corner[3], unsigned m)
 {
     const unsigned q = m / 3, rem = m % 3;
-    uint32_t bits = spread5[((uint32_t)(p->x - corner[0]) >> q) & 31u] |
-                    (uint32_t)spread5[((uint32_t)(p->y - corner[1]) >> q) & 31u] << 1 |
-                    (uint32_t)spread5[((uint32_t)(p->z - corner[2]) >> q) & 31u] << 2;
+    uint32_t bits = dv_morton_spread8[((uint32_t)(p->x - corner[0]) >> q) & 31u] |
+                    dv_morton_spread8[((uint32_t)(p->y - corner[1]) >> q) & 31u] << 1 |
+                    dv_morton_spread8[((uint32_t)(p->z - corner[2]) >> q) & 31u] << 2;
     return (bits >> rem) & ((1u << DV_RADIX_PARTITION_BITS) - 1u);
 }
 

@@ -12,17 +12,15 @@
 
 #define DV_MORTON_AXIS_BITS 21u
 
-/* Spreads the low 21 bits of v so that bit i lands on bit 3i. Each step moves the upper half
- * of every group left by twice its width; the masks keep the bits that landed right. */
+/* dv_morton_spread8[b]: the 8 bits of b moved to bits 0, 3, ..., 21. A table lookup per byte is
+ * cheaper than the shift-and-mask ladder, and encoding is the hot part of voxel-stream builds. */
+extern const uint32_t dv_morton_spread8[256];
+
+/* Spreads the low 21 bits of v so that bit i lands on bit 3i. */
 static inline uint64_t dv_morton_spread3(uint32_t v)
 {
-    uint64_t x = v & 0x1FFFFFu;
-    x = (x | (x << 32)) & 0x001F00000000FFFFull;
-    x = (x | (x << 16)) & 0x001F0000FF0000FFull;
-    x = (x | (x << 8)) & 0x100F00F00F00F00Full;
-    x = (x | (x << 4)) & 0x10C30C30C30C30C3ull;
-    x = (x | (x << 2)) & 0x1249249249249249ull;
-    return x;
+    return (uint64_t)dv_morton_spread8[v & 0xFFu] | (uint64_t)dv_morton_spread8[(v >> 8) & 0xFFu] << 24 |
+           (uint64_t)dv_morton_spread8[(v >> 16) & 0x1Fu] << 48;
 }
 
 /* Inverse of dv_morton_spread3: gathers bits 0, 3, 6, ... of x into the low 21 bits. */
