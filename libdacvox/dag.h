@@ -126,6 +126,11 @@ typedef struct dv_build {
     uint32_t leaf_words;     /* words per leaf record */
     dv_node_table *tables;   /* [leaf_depth + 1]: depth d's unique nodes; [leaf_depth] the leaves */
     uint32_t *full;          /* [(leaf_depth + 1) * 256]: id of the cube of one colour at depth d, or DV_NONE */
+    /* Exact direct-mapped memo of recent leaves (those of at most 64 bits), in front of the leaf
+     * table: scenes repeat few leaf patterns many times. key 0 (the empty leaf) marks a free
+     * entry; NULL when leaves are larger. */
+    uint64_t *memo_key;
+    uint32_t *memo_id;
     int overflow;            /* a level ran out of 32-bit ids or pointers (the LIMIT came from there) */
 } dv_build;
 

@@ -6,6 +6,9 @@
 
 #include <string.h>
 
+#define DV_LEAF_MEMO_BITS 12u
+#define DV_LEAF_MEMO_SIZE (1u << DV_LEAF_MEMO_BITS)
+
 dacvox_status dv_build_init(dv_build *b, dv_dag *dag)
 {
     uint32_t d, depths;
@@ -18,15 +21,17 @@ dacvox_status dv_build_init(dv_build *b, dv_dag *dag)
     b->leaf_words = (dag->leaf_bytes + 3) / 4;
     depths = b->leaf_depth + 1;
     b->tables = (dv_node_table *)dv_alloc_array(b->a, depths, sizeof *b->tables);
+    if (b->tables)
+        for (d = 0; d < depths; d++) dv_node_table_init(&b->tables[d], b->a);
     b->full = (uint32_t *)dv_alloc_array(b->a, (size_t)depths * 256, sizeof(uint32_t));
-    if (!b->tables || !b->full) {
-        dv_free(b->a, b->tables);
-        dv_free(b->a, b->full);
-        b->tables = NULL;
-        b->full = NULL;
+    if (b->leaf_words <= 2) {
+        b->memo_key = (uint64_t *)dv_calloc_array(b->a, DV_LEAF_MEMO_SIZE, sizeof(uint64_t));
+        b->memo_id = (uint32_t *)dv_alloc_array(b->a, DV_LEAF_MEMO_SIZE, sizeof(uint32_t));
+    }
+    if (!b->tables || !b->full || (b->leaf_words <= 2 && (!b->memo_key || !b->memo_id))) {
+        dv_build_free(b);
         return DACVOX_ERROR_OUT_OF_MEMORY;
     }
-    for (d = 0; d < depths; d++) dv_node_table_init(&b->tables[d], b->a);
     memset(b->full, 0xFF, (size_t)depths * 256 * sizeof(uint32_t));
     return DACVOX_OK;
 }
@@ -38,8 +43,12 @@ void dv_build_free(dv_build *b)
         for (d = 0; d <= b->leaf_depth; d++) dv_node_table_free(&b->tables[d]);
     dv_free(b->a, b->tables);
     dv_free(b->a, b->full);
+    dv_free(b->a, b->memo_key);
+    dv_free(b->a, b->memo_id);
     b->tables = NULL;
     b->full = NULL;
+    b->memo_key = NULL;
+    b->memo_id = NULL;
 }
 
 dacvox_status dv_build_report(const dv_build *b, dacvox_status status, dacvox_error *err, const char *where)
@@ -151,10 +160,33 @@ static uint32_t leaf_uniform_colour(const dv_build *b, const uint32_t *rec)
     return c;
 }
 
-/* Interns a non-empty leaf; uniform leaves (the common case in solid regions) skip the hash. */
+/* Interns a leaf of at most 64 bits through the memo: a hit costs one probe of a small array. */
+static inline dacvox_status small_leaf_id(dv_build *b, uint64_t key, uint32_t *id)
+{
+    size_t at = (size_t)((key * 0x9E3779B97F4A7C15ull) >> (64 - DV_LEAF_MEMO_BITS));
+    uint32_t rec[2];
+    dacvox_status s;
+    if (b->memo_key[at] == key) {
+        *id = b->memo_id[at];
+        return DACVOX_OK;
+    }
+    rec[0] = (uint32_t)key;
+    rec[1] = (uint32_t)(key >> 32);
+    s = intern(b, b->leaf_depth, rec, b->leaf_words, id);
+    if (s == DACVOX_OK) {
+        b->memo_key[at] = key;
+        b->memo_id[at] = *id;
+    }
+    return s;
+}
+
+/* Interns a non-empty leaf: small ones through the memo, uniform large ones through the cache of
+ * cubes of one colour, the rest through the hash table. */
 static dacvox_status leaf_id(dv_build *b, const uint32_t *rec, uint32_t *id)
 {
-    uint32_t c = leaf_uniform_colour(b, rec);
+    uint32_t c;
+    if (b->memo_key) return small_leaf_id(b, rec[0] | (b->leaf_words == 2 ? (uint64_t)rec[1] << 32 : 0), id);
+    c = leaf_uniform_colour(b, rec);
     uint32_t *slot = c ? &b->full[(size_t)b->leaf_depth * 256 + c] : NULL;
     dacvox_status s;
     if (slot && *slot != DV_NONE) {
@@ -277,8 +309,18 @@ dacvox_status dv_build_dense(dv_build *b, uint32_t top, const uint8_t *cells, si
         const uint8_t *p;
         dv_morton_decode3(m, &bx, &by, &bz);
         p = cells + ((size_t)bx << l) + ((size_t)by << l) * stride_y + ((size_t)bz << l) * stride_z;
-        if (!leaf_from_dense(b, p, stride_y, stride_z, rec)) continue;
-        s = leaf_id(b, rec, &leaf);
+        if (l == 1 && !b->dag->geometry_only) {
+            /* The default kind, 2^3 colour leaves: four 2-byte rows into one 64-bit word. */
+            const uint8_t *q = p + stride_z;
+            uint64_t bits = (uint64_t)p[0] | (uint64_t)p[1] << 8 | (uint64_t)p[stride_y] << 16 |
+                            (uint64_t)p[stride_y + 1] << 24 | (uint64_t)q[0] << 32 | (uint64_t)q[1] << 40 |
+                            (uint64_t)q[stride_y] << 48 | (uint64_t)q[stride_y + 1] << 56;
+            if (!bits) continue;
+            s = small_leaf_id(b, bits, &leaf);
+        } else {
+            if (!leaf_from_dense(b, p, stride_y, stride_z, rec)) continue;
+            s = leaf_id(b, rec, &leaf);
+        }
         if (s == DACVOX_OK) s = dv_reducer_add(&r, m, leaf);
         if (s != DACVOX_OK) return s;
     }
