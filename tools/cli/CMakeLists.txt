@@ -3,6 +3,10 @@ add_library(dacvox_cli STATIC ${DACVOX_CLI_SOURCES})
 target_include_directories(dacvox_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dacvox_cli PUBLIC dacvox_internal)
 target_compile_options(dacvox_cli PRIVATE ${DACVOX_WARNINGS})
+# render writes PNGs through libpng; trace, render and bench use threads (CLI only, never the core).
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(dacvox_cli PUBLIC PNG::PNG Threads::Threads)
 
 if(DACVOX_BUILD_CLI)
   add_executable(dacvox_tool main.c)

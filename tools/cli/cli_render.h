@@ -1,0 +1,99 @@
+/* Shared by the CLI's trace, render and bench commands: scene loading, CPU tiled rendering on
+ * threads, the GPU renderer, PNG output and camera paths. */
+#ifndef DACVOX_CLI_RENDER_H
+#define DACVOX_CLI_RENDER_H
+
+#include "cli_internal.h"
+
+#include "baseline.h"
+
+/* ---- PNG (cli_png.c) ---- */
+
+/* Writes a width x height RGBA image (4 bytes per pixel, rows packed; alpha dropped) as an
+ * 8-bit RGB PNG, atomically: on failure no file is left and an existing path is intact. */
+dacvox_status cli_png_write(const char *path, const uint8_t *rgba, uint32_t width, uint32_t height,
+                            dacvox_error *err);
+
+/* ---- scenes (cli_render_scene.c) ---- */
+
+/* The traversable structures of one input, with the same voxels. */
+typedef struct cli_scene {
+    char name[96];          /* the input's file name or generator spec */
+    uint32_t *words;        /* our blob (validated), free with dacvox_free(NULL, .) */
+    size_t num_words;
+    int have_svdag32;
+    dv_svdag32 svdag32;     /* Kampe SVDAG32 of the same cells (geometry only) */
+    int32_t bbox_min[3];    /* inclusive bounding box of the voxels ((0,0,0) when empty) */
+    int32_t bbox_max[3];
+    uint64_t voxels;
+} cli_scene;
+
+typedef struct cli_scene_request {
+    int geometry_only;      /* our blob without colours */
+    int want_svdag32;       /* also build the SVDAG32 baseline */
+    int include_hidden;     /* .vox inputs */
+} cli_scene_request;
+
+/* Loads spec: a .dacvox file, a .vox file (converted in memory), or a generated scene
+ * "gen:KIND[:N[:SEED]]" (KIND menger, terrain, sphere, shell or color; N the menger level or
+ * the side; built from bricks). 0 on success; 1 after printing why. */
+int cli_scene_load(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out);
+void cli_scene_free(cli_scene *s);
+
+/* Which structure a tracer walks. */
+typedef enum cli_structure { CLI_OURS = 0, CLI_SVDAG32 = 1 } cli_structure;
+const char *cli_structure_name(cli_structure which);
+
+/* A tracer over the scene's blob or its SVDAG32 (palette: the blob's, grey for SVDAG32).
+ * 0 on success; 1 after printing why (e.g. no SVDAG32 was built). */
+int cli_scene_tracer(cli_ctx *ctx, const cli_scene *s, cli_structure which, dacvox_tracer *out);
+
+/* ---- CPU rendering on threads (cli_render_cpu.c) ---- */
+
+/* Renders the whole image into rgba (width * height * 4 bytes) on `threads` threads (>= 1),
+ * which take 32 x 32 tiles from a shared counter. stats (may be NULL) receives the totals. */
+dacvox_status cli_render_cpu(const dacvox_tracer *tracer, const dacvox_camera *cam,
+                             const dacvox_render_options *opt, unsigned threads, uint8_t *rgba,
+                             dacvox_render_stats *stats, dacvox_error *err);
+
+/* Number of processors online (at least 1). */
+unsigned cli_cpu_count(void);
+
+/* Monotonic wall clock in seconds. */
+double cli_now(void);
+
+/* ---- GPU rendering (cli_render_gpu.c; only when built with tools/gpu: DACVOX_CLI_GPU) ---- */
+#if defined(DACVOX_CLI_GPU)
+/* A headless GL context with the render shaders compiled, and the scene buffers on the card. */
+typedef struct cli_gpu cli_gpu;
+
+dacvox_status cli_gpu_open(cli_gpu **gpu, dacvox_error *err);
+/* The GL renderer and version strings, for reports. */
+const char *cli_gpu_renderer(const cli_gpu *gpu);
+/* Uploads the scene's blob (CLI_OURS) or its SVDAG32 and selects the matching shader. */
+dacvox_status cli_gpu_upload(cli_gpu *gpu, const cli_scene *s, cli_structure which, dacvox_error *err);
+/* Renders one frame with the shading of dacvox_render_rect, 8 x 8 pixels per work group.
+ * *seconds (may be NULL) receives the GPU time of the dispatch alone (a timer query, the
+ * buffer readback not included); rgba (may be NULL) the image; stats (may be NULL) the rays. */
+dacvox_status cli_gpu_frame(cli_gpu *gpu, const dacvox_camera *cam, const dacvox_render_options *opt,
+                            double *seconds, uint8_t *rgba, dacvox_render_stats *stats, dacvox_error *err);
+void cli_gpu_close(cli_gpu *gpu); /* NULL is a no-op */
+#endif
+
+/* One image on the GPU (open, upload, frame, close). Without GPU support: UNSUPPORTED. */
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const dacvox_camera *cam,
+                             const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err);
+
+/* ---- parsing helpers (cli_render.c) ---- */
+
+/* "x,y,z" -> three finite doubles. 1 on success. */
+int cli_parse_vec3(const char *s, double out[3]);
+/* "WxH" with 1 <= W, H <= 65536. 1 on success. */
+int cli_parse_size(const char *s, uint32_t *w, uint32_t *h);
+
+/* Subcommands. */
+int cli_cmd_trace(cli_ctx *ctx, int argc, char **argv);
+int cli_cmd_render(cli_ctx *ctx, int argc, char **argv);
+int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv);
+
+#endif
