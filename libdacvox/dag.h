@@ -179,8 +179,11 @@ dacvox_status dv_reducer_add(dv_reducer *r, uint64_t code, uint32_t id);
 dacvox_status dv_reducer_end(dv_reducer *r);
 
 /* Numbers the nodes reachable from root (depth 0) canonically into b->dag's levels and leaves,
- * freeing b's tables as it goes, then fills voxel_count and the bounding box. */
+ * freeing b's tables as it goes. */
 dacvox_status dv_build_canonicalize(dv_build *b, uint32_t root);
+/* Fills voxel_count and the bounding box of a numbered DAG from its structure (a bottom-up pass
+ * over all nodes; the voxel-stream build, which knows both, skips it). */
+dacvox_status dv_dag_summarise(dv_dag *dag);
 
 /* ---- shared by the public entry points ---- */
 /* Checks options (NULL = defaults) and creates an empty DAG shell of that kind: levels 0, its

@@ -418,6 +418,7 @@ dacvox_status dacvox_dag_builder_finish(dacvox_dag_builder *bd, dacvox_dag **out
     dv_vec_free(&bd->ids);
     if (s == DACVOX_OK && !r.has_root) s = DACVOX_ERROR_INTERNAL;
     if (s == DACVOX_OK) s = dv_build_canonicalize(&bd->build, r.root);
+    if (s == DACVOX_OK) s = dv_dag_summarise(dag);
     if (s != DACVOX_OK) goto failed;
     dv_build_free(&bd->build);
 

@@ -382,10 +382,28 @@ dacvox_status dv_build_box(dv_build *b, uint32_t top, const uint32_t lo[3], cons
     return box_node(b, top, 0, 0, 0, lo, hi, fill, has, id);
 }
 
-/* Builds the leaves of a run of sort keys, sorted by leaf, and feeds them to the reducer. A key
- * is the cell's Morton code, with the palette index packed below it when both fit 64 bits
- * (packed), else the index comes from cs. */
-static dacvox_status reduce_run(dv_build *b, dv_reducer *r, const uint64_t *k, const uint32_t *cs, size_t n, int packed)
+/* Nonzero bytes of a word. */
+static inline uint32_t bytes_set(uint32_t w)
+{
+    w |= w >> 4;
+    w |= w >> 2;
+    w |= w >> 1;
+    return dv_popcount32(w & 0x01010101u);
+}
+
+/* Occupied cells of a leaf record. */
+static uint32_t leaf_cells(const dv_build *b, const uint32_t *rec)
+{
+    uint32_t i, n = 0;
+    for (i = 0; i < b->leaf_words; i++) n += b->dag->geometry_only ? dv_popcount32(rec[i]) : bytes_set(rec[i]);
+    return n;
+}
+
+/* Builds the leaves of a run of sort keys, sorted by leaf, and feeds them to the reducer; adds the
+ * distinct cells to *cells. A key is the cell's Morton code, with the palette index packed below it
+ * when both fit 64 bits (packed), else the index comes from cs. */
+static dacvox_status reduce_run(dv_build *b, dv_reducer *r, const uint64_t *k, const uint32_t *cs, size_t n, int packed,
+                                uint64_t *cells)
 {
     unsigned low = packed ? 8u : 0u;
     uint32_t shift = 3 * b->leaf_log2, rec[DV_LEAF_MAX_WORDS];
@@ -404,6 +422,7 @@ static dacvox_status reduce_run(dv_build *b, dv_reducer *r, const uint64_t *k, c
                 i++;
             } while (i < n && (k[i] >> 11) == leaf);
             c = (uint32_t)(bits & 0xFFu);
+            *cells += bytes_set((uint32_t)bits) + bytes_set((uint32_t)(bits >> 32));
             if (c && bits == c * 0x0101010101010101ull && full[c] != DV_NONE) {
                 lid = full[c];
             } else {
@@ -428,6 +447,7 @@ static dacvox_status reduce_run(dv_build *b, dv_reducer *r, const uint64_t *k, c
             leaf_set(b, rec, (uint32_t)(code & cell_mask), c);
             i++;
         } while (i < n && ((k[i] >> low) >> shift) == leaf);
+        *cells += leaf_cells(b, rec);
         s = leaf_id(b, rec, &lid);
         if (s == DACVOX_OK) s = dv_reducer_add(r, leaf, lid);
         if (s != DACVOX_OK) return s;
@@ -467,7 +487,7 @@ static inline size_t bucket_of(const dacvox_voxel *p, const int64_t corner[3], u
  * of all keys), then each bucket is sorted in a small scratch and reduced while in cache. */
 static dacvox_status reduce_voxels(dv_build *b, uint32_t top, const int64_t corner[3], const int64_t keep_lo[3],
                                    const int64_t keep_hi[3], const dacvox_voxel *v, size_t n, size_t kept, int *has,
-                                   uint32_t *id)
+                                   uint32_t *id, uint64_t *cells)
 {
     const int packed = 3 * (b->levels - top) + 8 <= 64;
     const unsigned low = packed ? 8u : 0u, lo = low + 3 * b->leaf_log2;
@@ -530,7 +550,7 @@ static dacvox_status reduce_voxels(dv_build *b, uint32_t top, const int64_t corn
         int in_scratch;
         if (!len) continue;
         in_scratch = dv_radix_sort_u64(keys + from, scratch, bsat, sat_scratch, len, lo, mid);
-        s = reduce_run(b, &r, in_scratch ? scratch : keys + from, in_scratch ? sat_scratch : bsat, len, packed);
+        s = reduce_run(b, &r, in_scratch ? scratch : keys + from, in_scratch ? sat_scratch : bsat, len, packed, cells);
     }
     if (s == DACVOX_OK) s = dv_reducer_end(&r);
     if (s == DACVOX_OK) {
@@ -551,6 +571,7 @@ dacvox_status dv_build_sparse(dv_build *b, uint32_t top, const int64_t corner[3]
                               dacvox_error *err)
 {
     size_t i, kept = 0;
+    uint64_t cells = 0; /* the brick builder counts from the finished structure */
 
     *has = 0;
     for (i = 0; i < count; i++) {
@@ -568,7 +589,7 @@ dacvox_status dv_build_sparse(dv_build *b, uint32_t top, const int64_t corner[3]
         kept += inside(v, keep_lo, keep_hi);
     }
     if (kept == 0) return DACVOX_OK;
-    return reduce_voxels(b, top, corner, keep_lo, keep_hi, voxels, count, kept, has, id);
+    return reduce_voxels(b, top, corner, keep_lo, keep_hi, voxels, count, kept, has, id, &cells);
 }
 
 /* ---- the voxel-stream build ---- */
@@ -634,7 +655,7 @@ dacvox_status dacvox_dag_build_voxels(const dacvox_voxel *voxels, size_t count, 
     dv_dag_set_levels(dag, largest);
 
     s = dv_build_init(&b, dag);
-    if (s == DACVOX_OK) s = reduce_voxels(&b, 0, lo, lo, hi, voxels, count, count, &has, &root);
+    if (s == DACVOX_OK) s = reduce_voxels(&b, 0, lo, lo, hi, voxels, count, count, &has, &root, &dag->voxel_count);
     if (s == DACVOX_OK && !has) s = DACVOX_ERROR_INTERNAL;
     if (s == DACVOX_OK) s = dv_build_canonicalize(&b, root);
     if (s != DACVOX_OK) {
@@ -644,6 +665,11 @@ dacvox_status dacvox_dag_build_voxels(const dacvox_voxel *voxels, size_t count, 
         return s;
     }
     dv_build_free(&b);
+    /* The box is the input's and the count was taken leaf by leaf: no pass over the DAG. */
+    for (axis = 0; axis < 3; axis++) {
+        dag->bbox_min[axis] = (int32_t)lo[axis];
+        dag->bbox_max[axis] = (int32_t)hi[axis];
+    }
     dag->build_peak = dag->meter.peak;
     *out = dag;
     return DACVOX_OK;

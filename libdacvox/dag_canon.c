@@ -1,6 +1,6 @@
 /* Canonical numbering, top-down: each level's nodes sorted by descending reference count, ties by
  * first use in the (already final) pointer sequence of the level above. The numbering depends
- * only on the DAG's structure, never on the order in which bricks or voxels were interned. Then
+ * only on the DAG's structure, never on the order in which bricks or voxels were interned. And
  * the voxel count and bounding box, computed bottom-up from the structure itself. */
 #include "dag.h"
 #include "morton.h"
@@ -110,7 +110,7 @@ typedef struct node_summary {
     uint32_t lo[3], hi[3];
 } node_summary;
 
-static dacvox_status summarise(dv_dag *dag)
+dacvox_status dv_dag_summarise(dv_dag *dag)
 {
     const dacvox_allocator *a = &dag->meter.a;
     uint32_t side = dag->leaf_side, n = dag->leaf_count, i, d, axis;
@@ -203,5 +203,5 @@ dacvox_status dv_build_canonicalize(dv_build *b, uint32_t root)
     dv_free(b->a, order);
     if (s != DACVOX_OK) return s;
     dv_node_table_free(&b->tables[b->leaf_depth]);
-    return summarise(dag);
+    return DACVOX_OK;
 }

@@ -30,9 +30,10 @@ uint8_t dv_dag_lookup(const dv_dag *dag, int32_t x, int32_t y, int32_t z)
     return dv_dag_leaf_cell(dag, node, (uint32_t)rx & leaf_mask, (uint32_t)ry & leaf_mask, (uint32_t)rz & leaf_mask);
 }
 
-/* Appends every voxel below node (at depth d, minimum corner (x, y, z) relative to the origin). */
+/* Appends every voxel below node (at depth d, minimum corner (x, y, z) relative to the origin),
+ * at most cap in all; *n counts them all, so a DAG whose voxel_count lies shows as *n > cap. */
 static void walk(const dv_dag *dag, uint32_t d, uint32_t node, uint32_t x, uint32_t y, uint32_t z, uint64_t *keys,
-                 uint32_t *colours, size_t *n)
+                 uint32_t *colours, size_t *n, size_t cap)
 {
     if (d == dag->inner_levels) {
         uint32_t s = dag->leaf_side, cx, cy, cz;
@@ -41,9 +42,11 @@ static void walk(const dv_dag *dag, uint32_t d, uint32_t node, uint32_t x, uint3
                 for (cx = 0; cx < s; cx++) {
                     uint8_t c = dv_dag_leaf_cell(dag, node, cx, cy, cz);
                     if (!c) continue;
-                    /* (x, y, z) order with x most significant: 21 bits each. */
-                    keys[*n] = (uint64_t)(x + cx) << 42 | (uint64_t)(y + cy) << 21 | (uint64_t)(z + cz);
-                    colours[*n] = c;
+                    if (*n < cap) {
+                        /* (x, y, z) order with x most significant: 21 bits each. */
+                        keys[*n] = (uint64_t)(x + cx) << 42 | (uint64_t)(y + cy) << 21 | (uint64_t)(z + cz);
+                        colours[*n] = c;
+                    }
                     (*n)++;
                 }
     } else {
@@ -52,7 +55,7 @@ static void walk(const dv_dag *dag, uint32_t d, uint32_t node, uint32_t x, uint3
         for (c = 0; c < 8; c++)
             if (lv->masks[node] >> c & 1u)
                 walk(dag, d + 1, lv->children[k++], x + (c & 1u) * half, y + (c >> 1 & 1u) * half,
-                     z + (c >> 2 & 1u) * half, keys, colours, n);
+                     z + (c >> 2 & 1u) * half, keys, colours, n, cap);
     }
 }
 
@@ -86,7 +89,17 @@ dacvox_status dv_dag_decode_voxels(const dv_dag *dag, const dacvox_allocator *a,
         return dv_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "decode", DACVOX_NO_OFFSET, "out of memory");
     }
     n = 0;
-    walk(dag, 0, 0, 0, 0, 0, keys, colours, &n);
+    walk(dag, 0, 0, 0, 0, 0, keys, colours, &n, (size_t)dag->voxel_count);
+    if (n != dag->voxel_count) {
+        dv_free(a, keys);
+        dv_free(a, tmp);
+        dv_free(a, colours);
+        dv_free(a, ctmp);
+        dv_free(a, out);
+        return dv_error(err, DACVOX_ERROR_INTERNAL, "decode", DACVOX_NO_OFFSET,
+                        "the DAG holds %llu voxels but says %llu", (unsigned long long)n,
+                        (unsigned long long)dag->voxel_count);
+    }
     if (dv_radix_sort_u64(keys, tmp, colours, ctmp, n, 0, 63)) {
         sorted = tmp;
         csorted = ctmp;

@@ -40,12 +40,17 @@ static int decoded_matches(const dv_dag *dag, const dacvox_voxel *v, size_t n)
     for (i = 0; ok && i < want_n; i++)
         ok = got[i].x == want[i].x && got[i].y == want[i].y && got[i].z == want[i].z && got[i].c == want[i].c;
     if (ok && want_n) {
-        int32_t lo[3], hi[3];
+        int32_t lo[3], hi[3], y0 = want[0].y, y1 = want[0].y, z0 = want[0].z, z1 = want[0].z;
         ok = dacvox_dag_bbox(dag, lo, hi) && dag->voxel_count == want_n;
+        for (i = 0; i < want_n; i++) {
+            y0 = want[i].y < y0 ? want[i].y : y0;
+            y1 = want[i].y > y1 ? want[i].y : y1;
+            z0 = want[i].z < z0 ? want[i].z : z0;
+            z1 = want[i].z > z1 ? want[i].z : z1;
+        }
         /* want is sorted by x first, so its first and last give the x range. */
-        ok = ok && lo[0] == want[0].x && hi[0] == want[want_n - 1].x;
-        for (i = 0; ok && i < want_n; i++)
-            ok = want[i].y >= lo[1] && want[i].y <= hi[1] && want[i].z >= lo[2] && want[i].z <= hi[2];
+        ok = ok && lo[0] == want[0].x && hi[0] == want[want_n - 1].x && lo[1] == y0 && hi[1] == y1 && lo[2] == z0 &&
+             hi[2] == z1;
     }
     free(want);
     free(got);
