@@ -382,13 +382,14 @@ dacvox_status dv_build_box(dv_build *b, uint32_t top, const uint32_t lo[3], cons
     return box_node(b, top, 0, 0, 0, lo, hi, fill, has, id);
 }
 
-/* Nonzero bytes of a word. */
+/* Nonzero bytes of a word: fold each byte onto its low bit, then one multiply adds the four bits
+ * into the top byte (no popcount instruction needed). */
 static inline uint32_t bytes_set(uint32_t w)
 {
     w |= w >> 4;
     w |= w >> 2;
     w |= w >> 1;
-    return dv_popcount32(w & 0x01010101u);
+    return ((w & 0x01010101u) * 0x01010101u) >> 24;
 }
 
 /* Occupied cells of a leaf record. */
