@@ -51,16 +51,19 @@ dacvox_status dacvox_blob_read_file(const char *path, const dacvox_blob_read_opt
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "read", DACVOX_NO_OFFSET, "NULL argument");
     if ((st = dv_blob_check_read_options(options, &o, err)) != DACVOX_OK) return st;
     if ((st = dv_read_file(path, o.allocator, o.max_file_bytes, &buf, &size, err)) != DACVOX_OK) return st;
-    if (size % 4) {
-        dv_free(o.allocator, buf);
-        return dv_error(err, DACVOX_ERROR_TRUNCATED, "file", size,
-                        "'%s' is %lu bytes, not a whole number of 32-bit words", path, (unsigned long)size);
-    }
     n = size / 4;
     /* allocations are aligned like malloc's, so the buffer can hold words in place */
     for (i = 0; i < n; i++) {
         uint32_t v = dv_load_le32((const uint8_t *)buf + 4 * i);
         memcpy((uint8_t *)buf + 4 * i, &v, sizeof v);
+    }
+    if (size % 4) {
+        /* not a blob at all says more than a size that is not whole words */
+        st = dacvox_blob_validate((const uint32_t *)buf, n, err);
+        dv_free(o.allocator, buf);
+        if (st == DACVOX_ERROR_NOT_BLOB || st == DACVOX_ERROR_BLOB_VERSION) return st;
+        return dv_error(err, DACVOX_ERROR_TRUNCATED, "file", size,
+                        "'%s' is %lu bytes, not a whole number of 32-bit words", path, (unsigned long)size);
     }
     if ((st = dacvox_blob_validate((const uint32_t *)buf, n, err)) != DACVOX_OK) {
         dv_free(o.allocator, buf);
