@@ -19,6 +19,10 @@ static const cli_command commands[] = {
     {"dump", cli_cmd_dump, "dump FILE [--include-hidden] [--frame N]       one 'x y z c' line per voxel"},
     {"generate", cli_cmd_generate,
      "generate KIND [--size N|--level N] [--seed S] -o OUT.vox   menger|terrain|sphere|shell|color"},
+    {"convert", cli_cmd_convert,
+     "convert IN OUT.dacvox [--geometry-only] [--leaf 2|4] [--include-hidden] [--read-cost X]\n"
+     "                  IN: a .vox file or gen:KIND[:N[:SEED]] (e.g. gen:menger:7, gen:sphere:2048)"},
+    {"validate", cli_cmd_validate, "validate FILE.dacvox                          'ok', or the reason it is invalid"},
 };
 
 static void print_usage(FILE *f)

@@ -34,10 +34,18 @@ int cli_print_voxels(cli_ctx *ctx, const dacvox_voxel *v, uint64_t n);
 /* Handlers by input format. */
 int cli_vox_info(cli_ctx *ctx, int argc, char **argv);
 int cli_vox_dump(cli_ctx *ctx, int argc, char **argv);
+int cli_blob_info(cli_ctx *ctx, int argc, char **argv);
+int cli_blob_dump(cli_ctx *ctx, int argc, char **argv);
+
+/* Parses a generator spec "gen:KIND[:N[:SEED]]" (N: the menger level, else the side) into gen
+ * (defaults for what is left out). 1 on success, 0 if spec is not a valid one. */
+int cli_gen_spec_parse(const char *spec, dacvox_generator *gen);
 
 /* Subcommands: argv[0] is the subcommand name. */
 int cli_cmd_info(cli_ctx *ctx, int argc, char **argv);
 int cli_cmd_dump(cli_ctx *ctx, int argc, char **argv);
 int cli_cmd_generate(cli_ctx *ctx, int argc, char **argv);
+int cli_cmd_convert(cli_ctx *ctx, int argc, char **argv);
+int cli_cmd_validate(cli_ctx *ctx, int argc, char **argv);
 
 #endif
