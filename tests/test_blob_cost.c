@@ -113,7 +113,7 @@ static void measure(const dacvox_voxel *v, size_t n, int geometry, double read_c
         if (read_cost >= 1e6) CHECK_MSG(dv_dac_desc_levels(dv_blob_dac_desc(w, k)) <= 1, "level %u not plain", k);
     }
     *words = nw;
-    *reads = count ? r / count : 0.0;
+    *reads = count > 0.0 ? r / count : 0.0;
     dacvox_free(NULL, w);
 }
 
