@@ -40,6 +40,10 @@ dacvox_status dacvox_blob_from_scene(const dacvox_scene *scene, const dacvox_bui
     if ((uint64_t)(size_t)scene->num_voxels != scene->num_voxels)
         return dv_error(err, DACVOX_ERROR_LIMIT, "encode", DACVOX_NO_OFFSET, "%llu voxels do not fit in memory",
                         (unsigned long long)scene->num_voxels);
+    /* a geometry-only blob reads every cell as colour 1: palette and materials would be dead weight */
+    if (build_options && build_options->geometry_only)
+        return build_and_encode(scene->voxels, (size_t)scene->num_voxels, NULL, NULL, 0, build_options, blob_options,
+                                words, num_words, err);
     return build_and_encode(scene->voxels, (size_t)scene->num_voxels, scene->palette, scene->materials,
                             scene->num_materials, build_options, blob_options, words, num_words, err);
 }

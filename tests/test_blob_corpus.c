@@ -3,6 +3,7 @@
  * scene's cells and of random cells agree with the scene, and the blob is re-read from a file. */
 #include "harness.h"
 #include "test_blob_common.h"
+#include "blob_layout.h"
 
 #include <string.h>
 
@@ -29,6 +30,7 @@ static void check_file(const char *path, tu_rng *r)
             bo.geometry_only = geometry;
             bo.leaf_side = leaf;
             CHECK_STATUS(dacvox_blob_from_scene(sc, &bo, NULL, &w, &nw, &e), DACVOX_OK);
+            if (w) CHECK(w[DV_BLOB_HDR_PALETTE_WORDS] == (geometry ? 0u : 256u));
             CHECK_STATUS(dacvox_blob_decode_voxels(w, nw, NULL, &out, &nout, &e), DACVOX_OK);
             ref = tb_reference(sc->voxels, (size_t)sc->num_voxels, geometry, &nref);
             CHECK_MSG(tb_same_voxels(out, (size_t)nout, ref, nref, path), "%s (%s, leaf %u): decode differs", path,

@@ -150,9 +150,13 @@ int main(void)
         {   /* geometry-only, 4^3 leaves: the same cells, colour 1 */
             const char *c[] = {"convert", "--geometry-only", vox, geo, "--leaf", "4", NULL}, *d3[] = {"dump", geo, NULL};
             char *dg, *want = as_geometry(dv);
+            const char *i3[] = {"info", geo, NULL};
             free(ok(c));
             dg = ok(d3);
             CHECK_MSG(!strcmp(dg, want), "geometry-only dump is not the .vox's cells with colour 1");
+            o = ok(i3);
+            CHECK_MSG(strstr(o, "geometry-only, 4^3 leaves") && strstr(o, "palette         0\n"), "info gave '%s'", o);
+            free(o);
             free(dg);
             free(want);
         }

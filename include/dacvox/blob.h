@@ -107,8 +107,8 @@ DACVOX_API dacvox_status dacvox_blob_from_voxels(const dacvox_voxel *voxels, siz
                                                  const dacvox_blob_options *blob_options, uint32_t **words,
                                                  size_t *num_words, dacvox_error *err);
 
-/* The same for a scene: its flattened voxels (hidden instances as the scene was read), its
- * palette and its materials. */
+/* The same for a scene: its flattened voxels (hidden instances as the scene was read), and in
+ * colour mode its palette and materials (a geometry-only blob gets neither). */
 DACVOX_API dacvox_status dacvox_blob_from_scene(const dacvox_scene *scene, const dacvox_build_options *build_options,
                                                 const dacvox_blob_options *blob_options, uint32_t **words,
                                                 size_t *num_words, dacvox_error *err);
@@ -163,7 +163,7 @@ typedef struct dacvox_blob_stats {
     int has_palette;
     uint64_t nodes_total;             /* inner nodes over all levels */
     uint64_t pointers_total;
-    dacvox_blob_level_stats level[21]; /* [inner_levels] are filled, the rest zero */
+    dacvox_blob_level_stats level[DACVOX_DAG_MAX_LEVELS]; /* [0, inner_levels) filled, the rest zero */
     /* Bytes per section; they add up to bytes_total. */
     uint64_t bytes_total, bytes_header, bytes_directory, bytes_masks_rank, bytes_pointers, bytes_leaves,
         bytes_palette, bytes_materials, bytes_padding;

@@ -163,7 +163,7 @@ int cli_cmd_convert(cli_ctx *ctx, int argc, char **argv)
             return cli_fail(ctx, "convert: bad generator '%s' (gen:KIND[:N[:SEED]], KIND menger, terrain, sphere, "
                                  "shell or color; N the menger level or the side)", in);
         s = build_generated(ctx, &g, &bo, palette, &dag, &e);
-        if (s == DACVOX_OK) s = dacvox_blob_encode(dag, palette, NULL, 0, &o, &w, &n, &e);
+        if (s == DACVOX_OK) s = dacvox_blob_encode(dag, bo.geometry_only ? NULL : palette, NULL, 0, &o, &w, &n, &e);
     } else {
         dacvox_vox_options vo;
         dacvox_vox_options_defaults(&vo);
