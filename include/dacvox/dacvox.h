@@ -133,5 +133,6 @@ typedef dacvox_status (*dacvox_brick_fn)(void *user, int32_t x0, int32_t y0, int
 #include "dacvox/build.h"
 #include "dacvox/blob.h"
 #include "dacvox/render.h"
+#include "dacvox/traverse.h"
 
 #endif /* DACVOX_DACVOX_H */

@@ -1,0 +1,802 @@
+/*
+ * dacvox.glsl - ray traversal of a .dacvox blob, written once in the common subset of GLSL 4.30
+ * and C99. A GLSL engine pastes (or #includes) this file into its compute shader; libdacvox
+ * compiles the same text as C for its CPU reference (libdacvox/traverse_shared.h), so the CPU
+ * and the GPU run the same algorithm with the same float operations and give the same hits.
+ * glsl/README.md explains the integration and the exact rules (ties, t, normals).
+ *
+ * GLSL use (nothing here assumes a binding point, an image format or a camera):
+ *
+ *     layout(std430, binding = 0) readonly buffer Scene { uint words[]; } scene;
+ *     #define DACVOX_BUFFER scene.words        // or: #define DACVOX_CUSTOM_READ and define
+ *     #include "dacvox.glsl"                   //     uint dacvox_read_u32(uint word) first
+ *     ...
+ *     dacvox_hit h = dacvox_first_hit(origin, dir, 1e30);   // world cells, o + t * dir
+ *     bool shadowed = dacvox_any_hit(p, to_light, t_light);
+ *     uint c = dacvox_lookup(ivec3(x, y, z));                 // 0 = empty, else palette index
+ *
+ * Optional switches, defined before this file:
+ *   DACVOX_SHARED_LEVELS  keep the per-level descriptors (16 words per inner level) in shared
+ *                         memory; every invocation of the work group must then call
+ *                         dacvox_load_levels() (it contains a barrier) before tracing.
+ *   DACVOX_SVDAG32        trace a Kampe SVDAG32 buffer (libdacvox's baseline, baseline.h) with the
+ *                         same skeleton instead of a .dacvox blob (benchmarks).
+ *
+ * The blob must have passed dacvox_blob_validate (dacvox_blob_read_file does it): then every
+ * read stays inside it and every loop is bounded.
+ */
+#ifndef DACVOX_GLSL_INCLUDED
+#define DACVOX_GLSL_INCLUDED
+
+/* ================================ language bridge ================================ */
+#ifdef DACVOX_C
+/* C99: libdacvox/traverse_shared.h has defined dvt_buf, DVT_READ, DVT_READ_HDR, DVT_STEP,
+ * DVT_LEVEL, the vector structs and DVT_AS_INT before including this file. */
+#define DVT_FN static inline
+#define DVT_BUF_PARAM dvt_buf *buf,
+#define DVT_BUF_ONLY_PARAM dvt_buf *buf
+#define DVT_BUF_ARG buf,
+#define DVT_BUF_ONLY_ARG buf
+#define DVT_TYPEDEF(name) typedef struct name name;
+#define DVT_UNUSED(x) (void)(x)
+#define DVT_PRECISE
+#define dvt_uint uint32_t
+#define dvt_int int32_t
+#define DVT_U(x) ((uint32_t)(x))
+#define DVT_I(x) ((int32_t)(x))
+#define DVT_F(x) ((float)(x))
+#define DVT_POPCOUNT(x) dv_popcount32(x)
+#define DVT_FLOOR(x) floorf(x)
+#define DVT_ABS(x) fabsf(x)
+#define DVT_INF ((float)INFINITY)
+#else
+#define DVT_FN
+#define DVT_BUF_PARAM
+#define DVT_BUF_ONLY_PARAM void
+#define DVT_BUF_ARG
+#define DVT_BUF_ONLY_ARG
+#define DVT_TYPEDEF(name)
+#define DVT_UNUSED(x)
+#define DVT_PRECISE precise
+#define dvt_uint uint
+#define dvt_int int
+#define dvt_vec3 vec3
+#define dvt_ivec3 ivec3
+#define dvt_uvec3 uvec3
+#define dvt_hit dacvox_hit
+#define DVT_U(x) uint(x)
+#define DVT_I(x) int(x)
+#define DVT_F(x) float(x)
+#define DVT_AS_INT(x) int(x)
+#define DVT_POPCOUNT(x) uint(bitCount(x))
+#define DVT_FLOOR(x) floor(x)
+#define DVT_ABS(x) abs(x)
+#define DVT_INF uintBitsToFloat(0x7F800000u)
+#define DVT_STEP()
+#ifndef DACVOX_CUSTOM_READ
+#ifndef DACVOX_BUFFER
+#error "dacvox.glsl: #define DACVOX_BUFFER as the engine's uint[] holding the blob, or DACVOX_CUSTOM_READ with your own uint dacvox_read_u32(uint word)"
+#endif
+uint dacvox_read_u32(uint word) { return DACVOX_BUFFER[word]; }
+#endif
+#define DVT_READ(w) dacvox_read_u32(w)
+#define DVT_READ_HDR(w) dacvox_read_u32(w)
+#endif
+
+/* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1): the per-ray stack depth. */
+#define DVT_MAX_INNER 20u
+/* Words per inner level in the level descriptor table (DVT_LEVEL). */
+#define DVT_LEVEL_WORDS 16u
+
+/* ============================ layout constants (copies) ============================ */
+/* The few constants of libdacvox/blob_layout.h and baseline.h the traversal needs, so that
+ * this file stands alone in GLSL. C compiles the originals instead; tests/test_traverse_glsl.c
+ * checks every copy against them. */
+#ifndef DACVOX_BLOB_LAYOUT_H
+#define DV_BLOB_HDR_HEADER_WORDS 4u
+#define DV_BLOB_HDR_FLAGS 6u
+#define DV_BLOB_HDR_LEVELS 7u
+#define DV_BLOB_HDR_INNER_LEVELS 8u
+#define DV_BLOB_HDR_ORIGIN 10u
+#define DV_BLOB_HDR_BBOX_MIN 13u
+#define DV_BLOB_HDR_BBOX_MAX 16u
+#define DV_BLOB_HDR_DIR_RECORD_WORDS 21u
+#define DV_BLOB_HDR_LEAVES_OFFSET 28u
+#define DV_BLOB_FLAG_GEOMETRY_ONLY 0x1u
+#define DV_BLOB_FLAG_LEAF_LOG2_MASK 0x6u
+#define DV_BLOB_FLAG_LEAF_LOG2_SHIFT 1u
+#define DV_BLOB_FLAG_LEAF_MASKS_INLINE 0x10u
+#define DV_BLOB_DIR_SHARED 3u
+#define DV_BLOB_DIR_UNIQUE 4u
+#define DV_BLOB_DIR_RANK_BASE 5u
+#define DV_BLOB_DIR_UNIQUE_RANK_BASE 6u
+#define DV_BLOB_DIR_DAC_BASE 8u
+#define DV_BLOB_DIR_DAC_WIDTHS_LO 9u
+#define DV_BLOB_DIR_DAC_WIDTHS_HI 10u
+#endif
+/* SVDAG32 header words (baseline.h's DV_SVDAG32_*, as unsigned literals). */
+#define DVT_SVDAG32_LEVELS 0u
+#define DVT_SVDAG32_LEAF_DEPTH 1u
+#define DVT_SVDAG32_ROOT 2u
+#define DVT_SVDAG32_ORIGIN 3u
+#define DVT_SVDAG32_BBOX_MIN 6u
+#define DVT_SVDAG32_BBOX_MAX 9u
+
+/* Fields of one inner level's descriptor (DVT_LEVEL(k, field)). */
+#define DVT_L_RANK 0u        /* child-mask rank directory base */
+#define DVT_L_URANK 1u       /* unique-mask rank directory base */
+#define DVT_L_UNIQUE 2u      /* unique children (0: no unique-mask directory) */
+#define DVT_L_SHARED 3u      /* index of the first unique entry of the level below */
+#define DVT_L_DAC 4u         /* the shared children's DAC: level 0 base */
+#define DVT_L_WIDTHS_LO 5u   /* its chunk widths, levels 0..3 */
+#define DVT_L_WIDTHS_HI 6u   /* levels 4..7 */
+#define DVT_L_DAC_LEVEL 7u   /* 7 + (l - 1): offset of DAC level l (1..7) from its base */
+
+/* Leaf kinds (dvt_scene.kind). */
+#define DVT_LEAF_INLINE 0u   /* geometry 2^3, the pointer is the mask */
+#define DVT_LEAF_GEOM2 1u    /* geometry 2^3, 1-byte masks in a table */
+#define DVT_LEAF_GEOM4 2u    /* geometry 4^3, 64-bit masks (also SVDAG32) */
+#define DVT_LEAF_COLOR2 3u   /* colour 2^3, 8 palette bytes */
+#define DVT_LEAF_COLOR4 4u   /* colour 4^3, 64 palette bytes */
+
+/* ==================================== types ===================================== */
+/* What the traversal needs from the header, read once per query. */
+struct dvt_scene {
+    dvt_uint levels;    /* L: root side 2^L; 0 = empty scene */
+    dvt_uint inner;     /* inner levels (0 = empty scene) */
+    dvt_uint leaf_log2; /* 1 (2^3 leaves) or 2 (4^3) */
+    dvt_uint kind;      /* DVT_LEAF_* */
+    dvt_uint leaves;    /* leaf table's first word */
+    dvt_uint root;      /* SVDAG32: the root node's word */
+    dvt_ivec3 org;      /* root cube's minimum corner, world cells */
+    dvt_ivec3 bmin;     /* inclusive bounding box of the voxels */
+    dvt_ivec3 bmax;
+};
+DVT_TYPEDEF(dvt_scene)
+
+/* An inner node: its child mask (bits 0..7; a blob's unique-child mask in bits 8..15) and the
+ * two numbers its children are found from (blob: child-mask and unique-mask rank bases;
+ * SVDAG32: the node's word). */
+struct dvt_node {
+    dvt_uint mask;
+    dvt_uint a;
+    dvt_uint b;
+};
+DVT_TYPEDEF(dvt_node)
+
+/* A leaf in registers: occupancy bits (lo, hi: cell x + s*y + s*s*z, s = 2 or 4) and, for
+ * colour 2^3 leaves, the 8 palette bytes (c0, c1); for colour 4^3 leaves c0 is the leaf index. */
+struct dvt_leaf {
+    dvt_uint lo;
+    dvt_uint hi;
+    dvt_uint c0;
+    dvt_uint c1;
+};
+DVT_TYPEDEF(dvt_leaf)
+
+/* One axis of a ray, mirrored so that its direction is >= 0 (see dvt_axis_setup). */
+struct dvt_axis {
+    float om;     /* origin in mirrored local coordinates */
+    float im;     /* 1 / |d| (+inf for a still axis) */
+    dvt_int off;  /* plane P' (mirrored) has local coordinate |P' + off| */
+    dvt_int m0;   /* the origin's cell, mirrored, clamped to [-1, 2^L] */
+    dvt_uint lo;  /* bounding box planes, mirrored: [lo, hi) */
+    dvt_uint hi;
+    dvt_uint neg; /* 1 when the direction was negative (the axis is mirrored) */
+};
+DVT_TYPEDEF(dvt_axis)
+
+/* Result of a first-hit query (GLSL name: dacvox_hit). */
+struct dvt_hit {
+    dvt_uint hit;      /* 1: a hit, 0: none (then every other field is 0) */
+    float t;           /* the ray enters the cell at o + t * d */
+    dvt_ivec3 cell;    /* world cell */
+    dvt_ivec3 normal;  /* outward normal of the face entered; 0 when the ray starts inside */
+    dvt_uint color;    /* palette index 1..255 (1 in geometry-only scenes) */
+};
+DVT_TYPEDEF(dvt_hit)
+
+/* ============================ per-level descriptors ============================ */
+#ifndef DACVOX_SVDAG32
+/* Field f (DVT_L_*) of inner level k's descriptor, from the blob's directory record. */
+DVT_FN dvt_uint dvt_level_source(DVT_BUF_PARAM dvt_uint k, dvt_uint f)
+{
+    dvt_uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) + k * DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
+    if (f == DVT_L_RANK) return DVT_READ_HDR(rec + DV_BLOB_DIR_RANK_BASE);
+    if (f == DVT_L_URANK) return DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE_RANK_BASE);
+    if (f == DVT_L_UNIQUE) return DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE);
+    if (f == DVT_L_SHARED) return DVT_READ_HDR(rec + DV_BLOB_DIR_SHARED);
+    if (f == DVT_L_DAC) return DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_BASE);
+    if (f == DVT_L_WIDTHS_LO) return DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_LO);
+    if (f == DVT_L_WIDTHS_HI) return DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_HI);
+    if (f >= DVT_L_DAC_LEVEL && f < DVT_L_DAC_LEVEL + 7u) {
+        /* the DAC's level table lies backwards before its base: words[base - 3 - l] */
+        dvt_uint l = f - DVT_L_DAC_LEVEL + 1u;
+        dvt_uint widths = l < 4u ? DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_LO) : DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_HI);
+        if (((widths >> (8u * (l & 3u))) & 0xFFu) == 0u) return 0u;
+        return DVT_READ_HDR(DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_BASE) - 3u - l);
+    }
+    return 0u;
+}
+
+#ifdef DACVOX_C
+/* DVT_LEVEL is defined by the C bridge (a table filled once per blob). */
+#elif defined(DACVOX_SHARED_LEVELS)
+shared uint dacvox_levels[DVT_MAX_INNER * DVT_LEVEL_WORDS];
+#define DVT_LEVEL(k, f) dacvox_levels[(k) * DVT_LEVEL_WORDS + (f)]
+/* Fills the shared table; call it from every invocation of the work group before tracing. */
+void dacvox_load_levels()
+{
+    uint n = DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS) * DVT_LEVEL_WORDS;
+    uint threads = gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z;
+    for (uint i = gl_LocalInvocationIndex; i < n; i += threads)
+        dacvox_levels[i] = dvt_level_source(i / DVT_LEVEL_WORDS, i % DVT_LEVEL_WORDS);
+    memoryBarrierShared();
+    barrier();
+}
+#else
+#define DVT_LEVEL(k, f) dvt_level_source(k, f)
+#endif
+#endif
+
+/* ================================ blob readers ================================= */
+#ifndef DACVOX_SVDAG32
+/* Mask (x) and rank base (y) of node `node` of the rank directory at `base` (libdacvox/rank.h:
+ * groups of 45 nodes in 16 words, an anchor count in word 0, three masks and a relative count
+ * in each further word). Two reads. */
+struct dvt_rank {
+    dvt_uint mask;
+    dvt_uint base;
+};
+DVT_TYPEDEF(dvt_rank)
+
+DVT_FN dvt_rank dvt_rank_get(DVT_BUF_PARAM dvt_uint base, dvt_uint node)
+{
+    dvt_rank r;
+    dvt_uint group = node / 45u;
+    dvt_uint slot = node - group * 45u;
+    dvt_uint q = slot / 3u;
+    dvt_uint shift = 8u * (slot - q * 3u);
+    dvt_uint group_word = base + group * 16u;
+    dvt_uint anchor = DVT_READ(group_word);
+    dvt_uint w = DVT_READ(group_word + 1u + q);
+    dvt_uint relative = w >> 24;
+    dvt_uint before = DVT_POPCOUNT(w & ((1u << shift) - 1u));
+    r.mask = (w >> shift) & 0xFFu;
+    r.base = q < 7u ? anchor - relative + before : anchor + relative + before;
+    return r;
+}
+
+/* Bits [bit, bit + b) from word w on (b in 1..32); the second word only when they reach it. */
+DVT_FN dvt_uint dvt_read_field(DVT_BUF_PARAM dvt_uint w, dvt_uint bit, dvt_uint b)
+{
+    dvt_uint v = DVT_READ(w) >> bit;
+    if (bit + b > 32u) v = v | (DVT_READ(w + 1u) << (32u - bit));
+    return v & (0xFFFFFFFFu >> (32u - b));
+}
+
+DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
+{
+    if (l < 4u) return (lo >> (8u * l)) & 0xFFu;
+    if (l < 8u) return (hi >> (8u * (l - 4u))) & 0xFFu;
+    return 0u;
+}
+
+/* Value i of inner level k's DAC of shared children (libdacvox/dac.h: 128-entry blocks
+ * [Q0][C0][Q1][C1][R][C2][Q2][C3][Q3] on every level but the last, a packed array on the last). */
+DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_uint k, dvt_uint i)
+{
+    dvt_uint base = DVT_LEVEL(k, DVT_L_DAC);
+    dvt_uint wlo = DVT_LEVEL(k, DVT_L_WIDTHS_LO);
+    dvt_uint whi = DVT_LEVEL(k, DVT_L_WIDTHS_HI);
+    dvt_uint value = 0u;
+    dvt_uint shift = 0u;
+    dvt_uint p = i;
+    dvt_uint level_base = base;
+    dvt_uint b = dvt_dac_width(wlo, whi, 0u);
+    for (dvt_uint l = 0u; l < 8u && b != 0u; l++) {
+        dvt_uint next_b = dvt_dac_width(wlo, whi, l + 1u);
+        dvt_uint e = p & 31u; /* entry within its quarter */
+        if (l > 0u) level_base = base + DVT_LEVEL(k, DVT_L_DAC_LEVEL + l - 1u);
+        if (next_b == 0u) {
+            value = value | (dvt_read_field(DVT_BUF_ARG level_base + (p >> 5) * b + ((e * b) >> 5), (e * b) & 31u, b) << shift);
+            break;
+        }
+        {
+            dvt_uint block = level_base + (p >> 7) * (4u * b + 5u);
+            dvt_uint q = (p >> 5) & 3u;
+            dvt_uint upper = q >> 1;
+            dvt_uint chunks = block + q * b + q + 2u * upper;
+            dvt_uint cont = DVT_READ(block + (q + 1u - upper) * b + q + upper);
+            dvt_uint rank_mid;
+            value = value | (dvt_read_field(DVT_BUF_ARG chunks + ((e * b) >> 5), (e * b) & 31u, b) << shift);
+            if (((cont >> e) & 1u) == 0u) break;
+            /* R counts the continuing entries before entry 64 of the block */
+            rank_mid = DVT_READ(block + 2u * b + 2u);
+            if (upper == 0u) {
+                p = rank_mid - DVT_POPCOUNT(cont >> e);
+                if (q == 0u) p = p - DVT_POPCOUNT(DVT_READ(block + 2u * b + 1u));
+            } else {
+                p = rank_mid + DVT_POPCOUNT(cont & ((1u << e) - 1u));
+                if (q == 3u) p = p + DVT_POPCOUNT(DVT_READ(block + 2u * b + 3u));
+            }
+        }
+        shift = shift + b;
+        b = next_b;
+    }
+    return value;
+}
+#endif
+
+/* ============================ format: node and leaf fetch ============================ */
+DVT_FN dvt_uint dvt_nonzero_bytes(dvt_uint w)
+{
+    return ((w & 0xFFu) != 0u ? 1u : 0u) | ((w & 0xFF00u) != 0u ? 2u : 0u) | ((w & 0xFF0000u) != 0u ? 4u : 0u) |
+           ((w & 0xFF000000u) != 0u ? 8u : 0u);
+}
+
+#ifdef DACVOX_SVDAG32
+DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
+{
+    dvt_scene s;
+    s.levels = DVT_READ_HDR(DVT_SVDAG32_LEVELS);
+    s.inner = DVT_READ_HDR(DVT_SVDAG32_LEAF_DEPTH);
+    s.leaf_log2 = 2u;
+    s.kind = DVT_LEAF_GEOM4;
+    s.leaves = 0u;
+    s.root = DVT_READ_HDR(DVT_SVDAG32_ROOT);
+    s.org.x = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN));
+    s.org.y = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN + 1u));
+    s.org.z = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN + 2u));
+    s.bmin.x = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MIN));
+    s.bmin.y = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MIN + 1u));
+    s.bmin.z = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MIN + 2u));
+    s.bmax.x = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MAX));
+    s.bmax.y = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MAX + 1u));
+    s.bmax.z = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MAX + 2u));
+    return s;
+}
+
+/* Node at word v: one read (the header word holds the mask). */
+DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_uint k, dvt_uint v)
+{
+    dvt_node n;
+    DVT_UNUSED(k);
+    n.mask = DVT_READ(v) & 0xFFu;
+    n.a = v;
+    n.b = 0u;
+    return n;
+}
+
+DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_scene s) { return dvt_fetch_node(DVT_BUF_ARG 0u, s.root); }
+
+/* Child c's word: the pointer after the header, one read. */
+DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_uint k, dvt_node n, dvt_uint c)
+{
+    DVT_UNUSED(k);
+    return DVT_READ(n.a + 1u + DVT_POPCOUNT(n.mask & ((1u << c) - 1u)));
+}
+
+/* The 4^3 leaf at word v: two reads. */
+DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
+{
+    dvt_leaf f;
+    DVT_UNUSED(s);
+    f.lo = DVT_READ(v);
+    f.hi = DVT_READ(v + 1u);
+    f.c0 = 0u;
+    f.c1 = 0u;
+    return f;
+}
+#else
+DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
+{
+    dvt_scene s;
+    dvt_uint flags = DVT_READ_HDR(DV_BLOB_HDR_FLAGS);
+    s.levels = DVT_READ_HDR(DV_BLOB_HDR_LEVELS);
+    s.inner = DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS);
+    s.leaf_log2 = (flags & DV_BLOB_FLAG_LEAF_LOG2_MASK) >> DV_BLOB_FLAG_LEAF_LOG2_SHIFT;
+    if ((flags & DV_BLOB_FLAG_GEOMETRY_ONLY) != 0u) {
+        if ((flags & DV_BLOB_FLAG_LEAF_MASKS_INLINE) != 0u) s.kind = DVT_LEAF_INLINE;
+        else s.kind = s.leaf_log2 == 1u ? DVT_LEAF_GEOM2 : DVT_LEAF_GEOM4;
+    } else {
+        s.kind = s.leaf_log2 == 1u ? DVT_LEAF_COLOR2 : DVT_LEAF_COLOR4;
+    }
+    s.leaves = DVT_READ_HDR(DV_BLOB_HDR_LEAVES_OFFSET);
+    s.root = 0u;
+    s.org.x = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN));
+    s.org.y = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN + 1u));
+    s.org.z = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN + 2u));
+    s.bmin.x = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MIN));
+    s.bmin.y = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MIN + 1u));
+    s.bmin.z = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MIN + 2u));
+    s.bmax.x = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MAX));
+    s.bmax.y = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MAX + 1u));
+    s.bmax.z = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MAX + 2u));
+    return s;
+}
+
+/* Node v of inner level k: its child mask and rank base (two reads), and where the level has
+ * unique children its unique mask and unique rank base (two more). */
+DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_uint k, dvt_uint v)
+{
+    dvt_node n;
+    dvt_rank r = dvt_rank_get(DVT_BUF_ARG DVT_LEVEL(k, DVT_L_RANK), v);
+    n.mask = r.mask;
+    n.a = r.base;
+    n.b = 0u;
+    if (DVT_LEVEL(k, DVT_L_UNIQUE) != 0u) {
+        dvt_rank u = dvt_rank_get(DVT_BUF_ARG DVT_LEVEL(k, DVT_L_URANK), v);
+        n.mask = n.mask | (u.mask << 8);
+        n.b = u.base;
+    }
+    return n;
+}
+
+DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_scene s)
+{
+    DVT_UNUSED(s);
+    return dvt_fetch_node(DVT_BUF_ARG 0u, 0u);
+}
+
+/* Entry of the level below that child c (bit c of the mask set) of node n of level k is: a
+ * unique child is SHARED + its unique rank (no read), a shared one a DAC value. */
+DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_uint k, dvt_node n, dvt_uint c)
+{
+    dvt_uint below = (1u << c) - 1u;
+    dvt_uint umask = n.mask >> 8;
+    dvt_uint urank = n.b + DVT_POPCOUNT(umask & below);
+    if (((umask >> c) & 1u) != 0u) return DVT_LEVEL(k, DVT_L_SHARED) + urank;
+    return dvt_dac_get(DVT_BUF_ARG k, n.a + DVT_POPCOUNT(n.mask & 0xFFu & below) - urank);
+}
+
+/* Leaf v (with inline masks: the mask itself) into registers. */
+DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
+{
+    dvt_leaf f;
+    f.lo = 0u;
+    f.hi = 0u;
+    f.c0 = 0u;
+    f.c1 = 0u;
+    if (s.kind == DVT_LEAF_INLINE) {
+        f.lo = v;
+    } else if (s.kind == DVT_LEAF_GEOM2) {
+        f.lo = (DVT_READ(s.leaves + (v >> 2)) >> (8u * (v & 3u))) & 0xFFu;
+    } else if (s.kind == DVT_LEAF_GEOM4) {
+        f.lo = DVT_READ(s.leaves + 2u * v);
+        f.hi = DVT_READ(s.leaves + 2u * v + 1u);
+    } else if (s.kind == DVT_LEAF_COLOR2) {
+        f.c0 = DVT_READ(s.leaves + 2u * v);
+        f.c1 = DVT_READ(s.leaves + 2u * v + 1u);
+        f.lo = dvt_nonzero_bytes(f.c0) | (dvt_nonzero_bytes(f.c1) << 4);
+    } else {
+        /* colour 4^3: occupancy from all 16 words (cell 4j + byte of word j); the colour of
+         * the cell hit is read again at the end */
+        for (dvt_uint j = 0u; j < 16u; j++) {
+            dvt_uint bits = dvt_nonzero_bytes(DVT_READ(s.leaves + 16u * v + j));
+            if (j < 8u) f.lo = f.lo | (bits << (4u * j));
+            else f.hi = f.hi | (bits << (4u * (j - 8u)));
+        }
+        f.c0 = v;
+    }
+    return f;
+}
+#endif
+
+/* Occupancy bit of cell u (coordinates inside the leaf, 0..side-1). */
+DVT_FN dvt_uint dvt_leaf_cell_bit(dvt_uint leaf_log2, dvt_leaf f, dvt_uvec3 u)
+{
+    if (leaf_log2 == 1u) return (f.lo >> (u.x + 2u * u.y + 4u * u.z)) & 1u;
+    {
+        dvt_uint bit = u.x + 4u * u.y + 16u * u.z;
+        return ((bit < 32u ? f.lo : f.hi) >> (bit & 31u)) & 1u;
+    }
+}
+
+/* Palette index of occupied cell u (1 in geometry-only scenes). */
+DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 u)
+{
+    if (s.kind == DVT_LEAF_COLOR2) {
+        dvt_uint cell = u.x + 2u * u.y + 4u * u.z;
+        return ((cell < 4u ? f.c0 : f.c1) >> (8u * (cell & 3u))) & 0xFFu;
+    }
+#ifndef DACVOX_SVDAG32
+    if (s.kind == DVT_LEAF_COLOR4) {
+        dvt_uint cell = u.x + 4u * u.y + 16u * u.z;
+        return (DVT_READ(s.leaves + 16u * f.c0 + (cell >> 2)) >> (8u * (cell & 3u))) & 0xFFu;
+    }
+#endif
+    DVT_UNUSED(buf);
+    return 1u;
+}
+
+/* ==================================== rays ==================================== */
+/* The rules (glsl/README.md): a ray o + t * d in world cells is first made relative to the
+ * root cube's corner, ol = o - origin. Plane P of an axis (a local integer) is crossed at
+ * T(P) = (P - ol) * (1 / d), every operation in binary32. Events are ordered by (T, axis), so
+ * at an edge or corner the x crossing comes first, then y, then z: the ray visits exactly the
+ * cells an Amanatides-Woo walk with that tie rule visits. Axes are mirrored so that every
+ * direction is >= 0; negation is exact, so the mirrored times are the same floats. */
+
+#define DVT_FLT_MAX 3.40282347e38f
+#define DVT_FLT_MIN 1.17549435e-38f
+
+DVT_FN dvt_uint dvt_finite(float v) { return DVT_ABS(v) <= DVT_FLT_MAX ? 1u : 0u; }
+
+/* Mirrors one axis. A direction of zero or subnormal size is "still": no plane of it is ever
+ * crossed. The origin's cell is clamped to [-1, 2^L] (only its side of the box matters). */
+DVT_FN dvt_axis dvt_axis_setup(float o, float d, dvt_int org, dvt_int bmin, dvt_int bmax, dvt_uint side)
+{
+    dvt_axis a;
+    DVT_PRECISE float ol = o - DVT_F(org);
+    float cell = DVT_FLOOR(ol);
+    dvt_uint lo = DVT_U(bmin - org);
+    dvt_uint hi = DVT_U(bmax - org) + 1u;
+    dvt_int c;
+    if (cell < -1.0f) cell = -1.0f;
+    if (cell > DVT_F(side)) cell = DVT_F(side);
+    c = DVT_I(cell);
+    if (DVT_ABS(d) < DVT_FLT_MIN) {
+        a.im = DVT_INF;
+        a.neg = 0u;
+    } else {
+        DVT_PRECISE float im = 1.0f / DVT_ABS(d);
+        a.im = im;
+        a.neg = d < 0.0f ? 1u : 0u;
+    }
+    if (a.neg != 0u) {
+        a.om = -ol;
+        a.off = -DVT_I(side);
+        a.m0 = DVT_I(side) - 1 - c;
+        a.lo = side - hi;
+        a.hi = side - lo;
+    } else {
+        a.om = ol;
+        a.off = 0;
+        a.m0 = c;
+        a.lo = lo;
+        a.hi = hi;
+    }
+    return a;
+}
+
+/* Crossing time of mirrored plane P: (P_local - ol) / d, exactly as if unmirrored. */
+DVT_FN float dvt_time(dvt_axis a, dvt_uint plane)
+{
+    DVT_PRECISE float t = (DVT_F(DVT_I(plane) + a.off) - a.om) * a.im;
+    return t;
+}
+
+/* Event (t1, a1) comes before (t2, a2). */
+DVT_FN dvt_uint dvt_before(float t1, dvt_int a1, float t2, dvt_int a2)
+{
+    return (t1 < t2 || (t1 == t2 && a1 < a2)) ? 1u : 0u;
+}
+
+/* 1 when the ray has crossed mirrored plane P of `axis` by event (kt, ka): planes at or
+ * behind the origin's cell are crossed from the start. */
+DVT_FN dvt_uint dvt_crossed(dvt_axis a, dvt_uint plane, dvt_int axis, float kt, dvt_int ka)
+{
+    if (DVT_I(plane) <= a.m0) return 1u;
+    return dvt_before(dvt_time(a, plane), axis, kt, ka);
+}
+
+DVT_FN dvt_hit dvt_no_hit(void)
+{
+    dvt_hit r;
+    r.hit = 0u;
+    r.t = 0.0f;
+    r.cell.x = 0;
+    r.cell.y = 0;
+    r.cell.z = 0;
+    r.normal.x = 0;
+    r.normal.y = 0;
+    r.normal.z = 0;
+    r.color = 0u;
+    return r;
+}
+
+/* The first solid cell the ray o + t * d enters with t <= t_max, front to back. With
+ * occlusion_only, only r.hit and r.t are filled (no colour read).
+ *
+ * State: the current child (lower corner p in mirrored cells, side 2^h) of the node at depth
+ * L - 1 - h, and the event (kt, ka) at which the ray enters it. An occupied child is entered
+ * (its first grandchild chosen by comparing the mid-plane crossings with the event); an empty
+ * one is left through the plane crossed first, popping while that plane is also the parent's
+ * far plane. Positions are integers, so no epsilon and no restart from the root; the stack
+ * holds each inner node on the path (mask, rank bases), the leaf lives in registers. */
+DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only)
+{
+    dvt_hit r = dvt_no_hit();
+    dvt_scene s = dvt_read_scene(DVT_BUF_ONLY_ARG);
+    dvt_axis ax, ay, az;
+    dvt_uint side, mm, h, half_side, lm;
+    float kt, bt, t;
+    dvt_int ka, ba;
+    dvt_uvec3 p;
+    dvt_node n;
+    dvt_leaf f;
+    dvt_uint stack_mask[DVT_MAX_INNER];
+    dvt_uint stack_a[DVT_MAX_INNER];
+    dvt_uint stack_b[DVT_MAX_INNER];
+
+    if (s.inner == 0u) return r;
+    if (dvt_finite(o.x) == 0u || dvt_finite(o.y) == 0u || dvt_finite(o.z) == 0u || dvt_finite(d.x) == 0u ||
+        dvt_finite(d.y) == 0u || dvt_finite(d.z) == 0u)
+        return r;
+    side = 1u << s.levels;
+    ax = dvt_axis_setup(o.x, d.x, s.org.x, s.bmin.x, s.bmax.x, side);
+    ay = dvt_axis_setup(o.y, d.y, s.org.y, s.bmin.y, s.bmax.y, side);
+    az = dvt_axis_setup(o.z, d.z, s.org.z, s.bmin.z, s.bmax.z, side);
+    /* past the box on an axis the ray moves away from (or along) */
+    if (DVT_I(ax.hi) <= ax.m0 || DVT_I(ay.hi) <= ay.m0 || DVT_I(az.hi) <= az.m0) return r;
+    /* entry event: the last near box plane crossed; (0, -1) when the origin is inside */
+    kt = 0.0f;
+    ka = -1;
+    if (DVT_I(ax.lo) > ax.m0) {
+        t = dvt_time(ax, ax.lo);
+        if (dvt_before(kt, ka, t, 0) != 0u) { kt = t; ka = 0; }
+    }
+    if (DVT_I(ay.lo) > ay.m0) {
+        t = dvt_time(ay, ay.lo);
+        if (dvt_before(kt, ka, t, 1) != 0u) { kt = t; ka = 1; }
+    }
+    if (DVT_I(az.lo) > az.m0) {
+        t = dvt_time(az, az.lo);
+        if (dvt_before(kt, ka, t, 2) != 0u) { kt = t; ka = 2; }
+    }
+    /* exit event: the first far box plane crossed (ties: lowest axis) */
+    bt = dvt_time(ax, ax.hi);
+    ba = 0;
+    t = dvt_time(ay, ay.hi);
+    if (t < bt) { bt = t; ba = 1; }
+    t = dvt_time(az, az.hi);
+    if (t < bt) { bt = t; ba = 2; }
+    if (dvt_before(kt, ka, bt, ba) == 0u || kt > t_max) return r;
+
+    mm = ax.neg | (ay.neg << 1) | (az.neg << 2);
+    lm = (1u << s.leaf_log2) - 1u;
+    n = dvt_root(DVT_BUF_ARG s);
+    stack_mask[0] = n.mask;
+    stack_a[0] = n.a;
+    stack_b[0] = n.b;
+    f.lo = 0u;
+    f.hi = 0u;
+    f.c0 = 0u;
+    f.c1 = 0u;
+    h = s.levels - 1u;
+    half_side = 1u << h;
+    p.x = dvt_crossed(ax, half_side, 0, kt, ka) != 0u ? half_side : 0u;
+    p.y = dvt_crossed(ay, half_side, 1, kt, ka) != 0u ? half_side : 0u;
+    p.z = dvt_crossed(az, half_side, 2, kt, ka) != 0u ? half_side : 0u;
+    for (;;) {
+        dvt_uint dp = s.levels - 1u - h; /* depth of the current child's parent */
+        dvt_uint co = (((p.x >> h) & 1u) | (((p.y >> h) & 1u) << 1) | (((p.z >> h) & 1u) << 2)) ^ mm;
+        dvt_uint occupied;
+        dvt_uvec3 u; /* inside a leaf: the child's unmirrored cell (or 2^3 block) in the leaf */
+        DVT_STEP();
+        u.x = (ax.neg != 0u ? ~p.x : p.x) & lm;
+        u.y = (ay.neg != 0u ? ~p.y : p.y) & lm;
+        u.z = (az.neg != 0u ? ~p.z : p.z) & lm;
+        if (dp < s.inner) {
+            occupied = (stack_mask[dp] >> co) & 1u;
+        } else if (h == 0u) {
+            occupied = dvt_leaf_cell_bit(s.leaf_log2, f, u);
+        } else {
+            /* a 2^3 block of a 4^3 leaf: bits x + 4y + 16z of its 8 cells */
+            dvt_uint w = (u.z >> 1) != 0u ? f.hi : f.lo;
+            occupied = ((w >> (2u * (u.x >> 1) + 8u * (u.y >> 1))) & 0x00330033u) != 0u ? 1u : 0u;
+        }
+        if (occupied != 0u) {
+            if (h == 0u) {
+                r.hit = 1u;
+                r.t = kt;
+                if (occlusion_only == 0u) {
+                    r.cell.x = s.org.x + DVT_I(ax.neg != 0u ? side - 1u - p.x : p.x);
+                    r.cell.y = s.org.y + DVT_I(ay.neg != 0u ? side - 1u - p.y : p.y);
+                    r.cell.z = s.org.z + DVT_I(az.neg != 0u ? side - 1u - p.z : p.z);
+                    r.normal.x = ka == 0 ? (ax.neg != 0u ? 1 : -1) : 0;
+                    r.normal.y = ka == 1 ? (ay.neg != 0u ? 1 : -1) : 0;
+                    r.normal.z = ka == 2 ? (az.neg != 0u ? 1 : -1) : 0;
+                    r.color = dvt_leaf_color(DVT_BUF_ARG s, f, u);
+                }
+                return r;
+            }
+            if (dp < s.inner) {
+                dvt_uint v;
+                n.mask = stack_mask[dp];
+                n.a = stack_a[dp];
+                n.b = stack_b[dp];
+                v = dvt_child(DVT_BUF_ARG dp, n, co);
+                if (dp + 1u < s.inner) {
+                    n = dvt_fetch_node(DVT_BUF_ARG dp + 1u, v);
+                    stack_mask[dp + 1u] = n.mask;
+                    stack_a[dp + 1u] = n.a;
+                    stack_b[dp + 1u] = n.b;
+                } else {
+                    f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
+                }
+            }
+            h = h - 1u;
+            half_side = 1u << h;
+            if (dvt_crossed(ax, p.x + half_side, 0, kt, ka) != 0u) p.x = p.x + half_side;
+            if (dvt_crossed(ay, p.y + half_side, 1, kt, ka) != 0u) p.y = p.y + half_side;
+            if (dvt_crossed(az, p.z + half_side, 2, kt, ka) != 0u) p.z = p.z + half_side;
+            continue;
+        }
+        /* empty: leave through the far plane crossed first (ties: lowest axis) */
+        {
+            dvt_uint size = 1u << h;
+            dvt_uint pa;
+            float xt = dvt_time(ax, p.x + size);
+            dvt_int xa = 0;
+            t = dvt_time(ay, p.y + size);
+            if (t < xt) { xt = t; xa = 1; }
+            t = dvt_time(az, p.z + size);
+            if (t < xt) { xt = t; xa = 2; }
+            if (xt > t_max || dvt_before(xt, xa, bt, ba) == 0u) return r;
+            /* up while that plane is also the parent's far plane */
+            pa = xa == 0 ? p.x : (xa == 1 ? p.y : p.z);
+            while (((pa >> h) & 1u) != 0u) {
+                h = h + 1u;
+                if (h >= s.levels) return r;
+            }
+            size = 1u << h;
+            p.x = p.x & ~(size - 1u);
+            p.y = p.y & ~(size - 1u);
+            p.z = p.z & ~(size - 1u);
+            if (xa == 0) p.x = p.x + size;
+            else if (xa == 1) p.y = p.y + size;
+            else p.z = p.z + size;
+            kt = xt;
+            ka = xa;
+        }
+    }
+    return r;
+}
+
+/* Palette index of world cell `cell` (0 = empty or outside the box; 1 for any solid cell of a
+ * geometry-only scene): one descent, the same readers as the traversal. */
+DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
+{
+    dvt_scene s = dvt_read_scene(DVT_BUF_ONLY_ARG);
+    dvt_uvec3 r, u;
+    dvt_node n;
+    dvt_leaf f;
+    dvt_uint v = 0u;
+    dvt_uint lm;
+    if (s.inner == 0u) return 0u;
+    if (cell.x < s.bmin.x || cell.x > s.bmax.x || cell.y < s.bmin.y || cell.y > s.bmax.y || cell.z < s.bmin.z ||
+        cell.z > s.bmax.z)
+        return 0u;
+    r.x = DVT_U(cell.x - s.org.x);
+    r.y = DVT_U(cell.y - s.org.y);
+    r.z = DVT_U(cell.z - s.org.z);
+    n = dvt_root(DVT_BUF_ARG s);
+    for (dvt_uint k = 0u; k < s.inner; k++) {
+        dvt_uint bit = s.levels - 1u - k;
+        dvt_uint c = ((r.x >> bit) & 1u) | (((r.y >> bit) & 1u) << 1) | (((r.z >> bit) & 1u) << 2);
+        if (((n.mask >> c) & 1u) == 0u) return 0u;
+        v = dvt_child(DVT_BUF_ARG k, n, c);
+        if (k + 1u < s.inner) n = dvt_fetch_node(DVT_BUF_ARG k + 1u, v);
+    }
+    f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
+    lm = (1u << s.leaf_log2) - 1u;
+    u.x = r.x & lm;
+    u.y = r.y & lm;
+    u.z = r.z & lm;
+    if (dvt_leaf_cell_bit(s.leaf_log2, f, u) == 0u) return 0u;
+    return dvt_leaf_color(DVT_BUF_ARG s, f, u);
+}
+
+/* ============================== GLSL entry points ============================== */
+#ifndef DACVOX_C
+/* First solid cell entered by origin + t * dir with 0 <= t <= t_max (world cells). */
+dacvox_hit dacvox_first_hit(vec3 origin, vec3 dir, float t_max) { return dvt_trace(origin, dir, t_max, 0u); }
+/* Whether any solid cell is entered with 0 <= t <= t_max (shadow rays). */
+bool dacvox_any_hit(vec3 origin, vec3 dir, float t_max) { return dvt_trace(origin, dir, t_max, 1u).hit != 0u; }
+/* Palette index of a world cell, 0 when empty. */
+uint dacvox_lookup(ivec3 cell) { return dvt_lookup(cell); }
+#endif
+
+#endif /* DACVOX_GLSL_INCLUDED */

@@ -1,0 +1,125 @@
+/* The C99 side of the shared traversal source: defines the bridge glsl/dacvox.glsl expects in C
+ * (the buffer accessors, the vector structs, the level table), includes it, and defines the
+ * array loops under the names the including file chose. Included once per instantiation:
+ *
+ *   #define DVT_PREFIX dv_trace_blob   (names: DVT_PREFIX##_first, _any, _lookup)
+ *   #define DVT_COUNT 1                (optional: count reads and steps in the dvt_buf)
+ *   #define DACVOX_SVDAG32 1           (optional: the SVDAG32 format instead of the blob)
+ *   #include "traverse_shared.h"
+ */
+#ifndef DACVOX_TRAVERSE_SHARED_H
+#define DACVOX_TRAVERSE_SHARED_H
+
+#include "blob_layout.h"
+#include "traverse.h"
+#include "util.h"
+
+#include <math.h>
+
+typedef struct dvt_vec3 {
+    float x, y, z;
+} dvt_vec3;
+typedef struct dvt_ivec3 {
+    int32_t x, y, z;
+} dvt_ivec3;
+typedef struct dvt_uvec3 {
+    uint32_t x, y, z;
+} dvt_uvec3;
+
+/* A header word as the int32 it stores, without implementation-defined conversions. */
+static inline int32_t dvt_as_int(uint32_t v) { return v <= 0x7FFFFFFFu ? (int32_t)v : -(int32_t)(~v) - 1; }
+#define DVT_AS_INT(v) dvt_as_int(v)
+
+#if defined(DVT_COUNT) && DVT_COUNT
+static inline uint32_t dvt_count_read(dvt_buf *b, uint32_t w)
+{
+    b->reads++;
+    return b->words[w];
+}
+static inline uint32_t dvt_count_header(dvt_buf *b, uint32_t w)
+{
+    b->header_reads++;
+    return b->words[w];
+}
+#define DVT_READ(w) dvt_count_read(buf, (w))
+#define DVT_READ_HDR(w) dvt_count_header(buf, (w))
+#define DVT_STEP() (buf->steps++)
+#else
+#define DVT_READ(w) (buf->words[(w)])
+#define DVT_READ_HDR(w) (buf->words[(w)])
+#define DVT_STEP() ((void)0)
+#endif
+#define DVT_LEVEL(k, f) (buf->level[(k) * DVT_LEVEL_WORDS + (f)])
+
+#define DACVOX_C 1
+#include "../glsl/dacvox.glsl"
+
+#define DVT_CAT2(a, b) a##b
+#define DVT_CAT(a, b) DVT_CAT2(a, b)
+
+static dvt_hit dvt_trace_ray(dvt_buf *buf, const dacvox_ray *ray, dvt_uint occlusion_only)
+{
+    dvt_vec3 o, d;
+    o.x = ray->origin[0];
+    o.y = ray->origin[1];
+    o.z = ray->origin[2];
+    d.x = ray->dir[0];
+    d.y = ray->dir[1];
+    d.z = ray->dir[2];
+    return dvt_trace(buf, o, d, ray->t_max, occlusion_only);
+}
+
+void DVT_CAT(DVT_PREFIX, _first)(dvt_buf *buf, const dacvox_ray *rays, size_t count, dacvox_hit *hits,
+                                 uint64_t *hits_found)
+{
+    size_t i;
+    uint64_t found = 0;
+    for (i = 0; i < count; i++) {
+        dvt_hit r = dvt_trace_ray(buf, &rays[i], 0u);
+        dacvox_hit *out = &hits[i];
+        out->hit = r.hit;
+        out->color = r.color;
+        out->t = r.t;
+        out->cell[0] = r.cell.x;
+        out->cell[1] = r.cell.y;
+        out->cell[2] = r.cell.z;
+        out->normal[0] = r.normal.x;
+        out->normal[1] = r.normal.y;
+        out->normal[2] = r.normal.z;
+        found += r.hit;
+    }
+    *hits_found += found;
+}
+
+void DVT_CAT(DVT_PREFIX, _any)(dvt_buf *buf, const dacvox_ray *rays, size_t count, uint8_t *occluded,
+                               uint64_t *hits_found)
+{
+    size_t i;
+    uint64_t found = 0;
+    for (i = 0; i < count; i++) {
+        dvt_hit r = dvt_trace_ray(buf, &rays[i], 1u);
+        occluded[i] = (uint8_t)r.hit;
+        found += r.hit;
+    }
+    *hits_found += found;
+}
+
+void DVT_CAT(DVT_PREFIX, _lookup)(dvt_buf *buf, const int32_t *cells, size_t count, uint8_t *values,
+                                  uint64_t *hits_found)
+{
+    size_t i;
+    uint64_t found = 0;
+    for (i = 0; i < count; i++) {
+        dvt_ivec3 c;
+        uint32_t v;
+        c.x = cells[3 * i];
+        c.y = cells[3 * i + 1];
+        c.z = cells[3 * i + 2];
+        v = dvt_lookup(buf, c);
+        values[i] = (uint8_t)v;
+        found += v != 0u;
+    }
+    *hits_found += found;
+}
+
+#endif
