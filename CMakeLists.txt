@@ -24,6 +24,7 @@ option(DACVOX_BUILD_BENCH "Build the benchmarks" ${DACVOX_TOP_LEVEL})
 option(DACVOX_WERROR "Treat warnings as errors" OFF)
 option(DACVOX_SANITIZE "Build everything with ASan + UBSan" OFF)
 option(DACVOX_INSTALL "Generate install rules" ${DACVOX_TOP_LEVEL})
+option(DACVOX_BUILD_GPU "Build tools/gpu (headless OpenGL compute) where EGL or OSMesa is found" ON)
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -56,6 +57,11 @@ endif()
 include(GNUInstallDirs)
 
 add_subdirectory(libdacvox)
+
+# Before the CLI and the tests, which link it when it exists.
+if(DACVOX_BUILD_GPU AND (DACVOX_BUILD_CLI OR DACVOX_BUILD_TESTS OR DACVOX_BUILD_BENCH OR DACVOX_BUILD_EXAMPLES))
+  add_subdirectory(tools/gpu)
+endif()
 
 if(DACVOX_BUILD_CLI OR DACVOX_BUILD_TESTS OR DACVOX_BUILD_FUZZERS)
   add_subdirectory(tools/cli)

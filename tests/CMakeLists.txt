@@ -9,6 +9,13 @@ foreach(src ${DACVOX_TEST_SOURCES})
   if(name MATCHES "^test_cli")
     target_link_libraries(${name} PRIVATE dacvox_cli)
   endif()
+  if(name MATCHES "^test_gpu")
+    if(TARGET dacvox_gpu)
+      target_link_libraries(${name} PRIVATE dacvox_gpu)
+    else()
+      target_compile_definitions(${name} PRIVATE DACVOX_NO_GPU)
+    endif()
+  endif()
   target_compile_options(${name} PRIVATE ${DACVOX_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     DACVOX_CORPUS_DIR="${DACVOX_CORPUS_DIR}"

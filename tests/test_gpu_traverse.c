@@ -1,0 +1,423 @@
+/* The GLSL include against the CPU traversal, through a real driver: glsl/dacvox.glsl compiled
+ * by Mesa (llvmpipe here; whatever tools/gpu finds elsewhere) inside a test compute shader,
+ * blobs uploaded as they are, 10000 rays per scene traced on both sides and compared hit for
+ * hit: flag, cell, colour and normal identical, t within 1e-4 relative (and counted when not
+ * bit-equal). Generated scenes and shared-corpus models (skipped when the corpus is absent), in
+ * several blob layouts, with the level descriptors read from the blob and from shared memory
+ * (DACVOX_SHARED_LEVELS), the SVDAG32 baseline (DACVOX_SVDAG32), any-hit queries and point
+ * lookups. Skips (77) only when no OpenGL 4.3 context can be created at all. */
+#include "dacvox/traverse.h"
+#include "harness.h"
+#include "test_traverse_ref.h"
+#include "traverse.h"
+
+#ifdef DACVOX_NO_GPU
+int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (no EGL or OSMesa found)"); }
+#else
+#include "dacvox_gpu.h"
+
+#include <stdio.h>
+
+#define RAYS 10000
+#define GROUP 64
+#define ANSWER_WORDS 9
+#define QUERY_WORDS 8
+
+static const char *const SHADER_HEAD =
+    "#version 430\n"
+    "layout(local_size_x = 64) in;\n"
+    "layout(std430, binding = 0) readonly buffer Scene { uint words[]; } scene;\n"
+    "layout(std430, binding = 1) readonly buffer Queries { uint q[]; };\n"
+    "layout(std430, binding = 2) writeonly buffer Answers { uint answer[]; };\n"
+    "uniform uint query_count;\n"
+    "uniform uint query_kind; /* 0 first hit, 1 any hit, 2 lookup */\n"
+    "#define DACVOX_BUFFER scene.words\n";
+
+static const char *const SHADER_MAIN =
+    "\nvoid main()\n"
+    "{\n"
+    "#ifdef DACVOX_SHARED_LEVELS\n"
+    "    dacvox_load_levels();\n"
+    "#endif\n"
+    "    uint i = gl_GlobalInvocationID.x;\n"
+    "    uint at = 8u * i, out_at = 9u * i;\n"
+    "    if (i >= query_count) return;\n"
+    "    if (query_kind == 2u) {\n"
+    "        answer[out_at] = dacvox_lookup(ivec3(int(q[at]), int(q[at + 1u]), int(q[at + 2u])));\n"
+    "        return;\n"
+    "    }\n"
+    "    vec3 o = vec3(uintBitsToFloat(q[at]), uintBitsToFloat(q[at + 1u]), uintBitsToFloat(q[at + 2u]));\n"
+    "    vec3 d = vec3(uintBitsToFloat(q[at + 3u]), uintBitsToFloat(q[at + 4u]), uintBitsToFloat(q[at + 5u]));\n"
+    "    float t_max = uintBitsToFloat(q[at + 6u]);\n"
+    "    if (query_kind == 1u) {\n"
+    "        answer[out_at] = dacvox_any_hit(o, d, t_max) ? 1u : 0u;\n"
+    "        return;\n"
+    "    }\n"
+    "    dacvox_hit h = dacvox_first_hit(o, d, t_max);\n"
+    "    answer[out_at] = h.hit;\n"
+    "    answer[out_at + 1u] = floatBitsToUint(h.t);\n"
+    "    answer[out_at + 2u] = uint(h.cell.x);\n"
+    "    answer[out_at + 3u] = uint(h.cell.y);\n"
+    "    answer[out_at + 4u] = uint(h.cell.z);\n"
+    "    answer[out_at + 5u] = uint(h.normal.x);\n"
+    "    answer[out_at + 6u] = uint(h.normal.y);\n"
+    "    answer[out_at + 7u] = uint(h.normal.z);\n"
+    "    answer[out_at + 8u] = h.color;\n"
+    "}\n";
+
+enum { BLOB, BLOB_SHARED, SVDAG32, PROGRAMS };
+static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob", "blob, shared-memory levels", "svdag32"};
+static const char *const PROGRAM_DEFINES[PROGRAMS] = {"", "#define DACVOX_SHARED_LEVELS 1\n", "#define DACVOX_SVDAG32 1\n"};
+
+typedef struct gpu_state {
+    dacvox_gpu *gpu;
+    dacvox_gpu_program *program[PROGRAMS];
+    uint64_t rays, bit_equal_t, hits;
+} gpu_state;
+
+/* Runs query_kind over n queries (QUERY_WORDS words each) against words on program p; the
+ * answers (ANSWER_WORDS words each) into out. */
+static int gpu_run(gpu_state *g, int p, const uint32_t *words, size_t num_words, const uint32_t *queries, size_t n,
+                   uint32_t kind, uint32_t *out)
+{
+    dacvox_gpu_buffer *b[3] = {NULL, NULL, NULL};
+    dacvox_error err;
+    dacvox_status st;
+    st = dacvox_gpu_buffer_create(g->gpu, words, num_words * 4, &b[0], &err);
+    if (st == DACVOX_OK) st = dacvox_gpu_buffer_create(g->gpu, queries, n * QUERY_WORDS * 4, &b[1], &err);
+    if (st == DACVOX_OK) st = dacvox_gpu_buffer_create(g->gpu, NULL, n * ANSWER_WORDS * 4, &b[2], &err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_uint(g->program[p], "query_count", (uint32_t)n, &err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_uint(g->program[p], "query_kind", kind, &err);
+    if (st == DACVOX_OK)
+        st = dacvox_gpu_dispatch(g->program[p], b, 3, (uint32_t)((n + GROUP - 1) / GROUP), 1, 1, NULL, &err);
+    if (st == DACVOX_OK) st = dacvox_gpu_buffer_read(b[2], 0, out, n * ANSWER_WORDS * 4, &err);
+    if (st != DACVOX_OK) fprintf(stderr, "gpu: %s\n", err.message);
+    dacvox_gpu_buffer_destroy(b[0]);
+    dacvox_gpu_buffer_destroy(b[1]);
+    dacvox_gpu_buffer_destroy(b[2]);
+    return st == DACVOX_OK;
+}
+
+static uint32_t float_bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+static float bits_float(uint32_t u)
+{
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+/* The structure one program traces, with the CPU's answers for it. */
+typedef struct target {
+    const char *scene, *layout;
+    int program;
+    const uint32_t *words;
+    size_t num_words;
+    const dacvox_traversal *tr; /* blob programs */
+    const dv_svdag32 *sv;       /* SVDAG32 */
+} target;
+
+static void cpu_first(const target *t, const dacvox_ray *rays, size_t n, dacvox_hit *hits)
+{
+    if (t->sv) CHECK_STATUS(dv_svdag32_trace_first_hits(t->sv, rays, n, hits, NULL), DACVOX_OK);
+    else CHECK_STATUS(dacvox_trace_first_hits(t->tr, rays, n, hits, NULL, NULL), DACVOX_OK);
+}
+
+static void cpu_any(const target *t, const dacvox_ray *rays, size_t n, uint8_t *flags)
+{
+    if (t->sv) CHECK_STATUS(dv_svdag32_trace_any_hits(t->sv, rays, n, flags, NULL), DACVOX_OK);
+    else CHECK_STATUS(dacvox_trace_any_hits(t->tr, rays, n, flags, NULL, NULL), DACVOX_OK);
+}
+
+static void cpu_lookup(const target *t, const int32_t *cells, size_t n, uint8_t *values)
+{
+    if (t->sv) CHECK_STATUS(dv_svdag32_trace_lookups(t->sv, cells, n, values, NULL), DACVOX_OK);
+    else CHECK_STATUS(dacvox_trace_lookups(t->tr, cells, n, values, NULL, NULL), DACVOX_OK);
+}
+
+/* Traces the rays (and looks up the cells) on the GPU and on the CPU and compares. */
+static void compare(gpu_state *g, const target *t, const dacvox_ray *rays, size_t n, const int32_t *cells,
+                    size_t num_cells)
+{
+    uint32_t *q = (uint32_t *)calloc((n > num_cells ? n : num_cells) * QUERY_WORDS, 4);
+    uint32_t *ans = (uint32_t *)calloc((n > num_cells ? n : num_cells) * ANSWER_WORDS, 4);
+    dacvox_hit *hits = (dacvox_hit *)calloc(n, sizeof *hits);
+    uint8_t *flags = (uint8_t *)calloc(n > num_cells ? n : num_cells, 1);
+    size_t i, bad = 0, t_off = 0;
+    int a;
+    CHECK(q && ans && hits && flags);
+    if (!q || !ans || !hits || !flags) goto done;
+    for (i = 0; i < n; i++) {
+        for (a = 0; a < 3; a++) {
+            q[QUERY_WORDS * i + a] = float_bits(rays[i].origin[a]);
+            q[QUERY_WORDS * i + 3 + a] = float_bits(rays[i].dir[a]);
+        }
+        q[QUERY_WORDS * i + 6] = float_bits(rays[i].t_max);
+    }
+    cpu_first(t, rays, n, hits);
+    CHECK(gpu_run(g, t->program, t->words, t->num_words, q, n, 0, ans));
+    for (i = 0; i < n; i++) {
+        const uint32_t *r = ans + ANSWER_WORDS * i;
+        const dacvox_hit *h = &hits[i];
+        float gt = bits_float(r[1]);
+        int same = r[0] == h->hit && r[8] == h->color && tt_t_close(gt, h->t);
+        for (a = 0; a < 3; a++)
+            same = same && (int32_t)r[2 + a] == h->cell[a] && (int32_t)r[5 + a] == h->normal[a];
+        if (!same && bad++ < 3)
+            fprintf(stderr,
+                    "%s / %s / %s: ray %lu o=(%.9g %.9g %.9g) d=(%.9g %.9g %.9g)\n"
+                    "  cpu: hit %u t=%.9g cell %d %d %d n %d %d %d c %u\n"
+                    "  gpu: hit %u t=%.9g cell %d %d %d n %d %d %d c %u\n",
+                    t->scene, t->layout, PROGRAM_NAMES[t->program], (unsigned long)i, rays[i].origin[0],
+                    rays[i].origin[1], rays[i].origin[2], rays[i].dir[0], rays[i].dir[1], rays[i].dir[2], h->hit,
+                    h->t, h->cell[0], h->cell[1], h->cell[2], h->normal[0], h->normal[1], h->normal[2], h->color,
+                    r[0], gt, (int)r[2], (int)r[3], (int)r[4], (int)r[5], (int)r[6], (int)r[7], r[8]);
+        if (same && h->hit && float_bits(gt) != float_bits(h->t)) t_off++;
+        g->hits += h->hit;
+    }
+    g->rays += n;
+    g->bit_equal_t += n - t_off;
+    CHECK_MSG(bad == 0, "%s / %s / %s: %lu of %lu first hits differ between GPU and CPU", t->scene, t->layout,
+              PROGRAM_NAMES[t->program], (unsigned long)bad, (unsigned long)n);
+    if (t_off) printf("  %s / %s / %s: %lu hits with t equal within 1e-4 but not bit-equal\n", t->scene, t->layout,
+                      PROGRAM_NAMES[t->program], (unsigned long)t_off);
+
+    /* any hit */
+    cpu_any(t, rays, n, flags);
+    CHECK(gpu_run(g, t->program, t->words, t->num_words, q, n, 1, ans));
+    for (i = 0, bad = 0; i < n; i++) bad += ans[ANSWER_WORDS * i] != flags[i];
+    CHECK_MSG(bad == 0, "%s / %s / %s: %lu any-hit answers differ", t->scene, t->layout, PROGRAM_NAMES[t->program],
+              (unsigned long)bad);
+
+    /* lookups */
+    for (i = 0; i < num_cells; i++)
+        for (a = 0; a < 3; a++) q[QUERY_WORDS * i + a] = (uint32_t)cells[3 * i + a];
+    cpu_lookup(t, cells, num_cells, flags);
+    CHECK(gpu_run(g, t->program, t->words, t->num_words, q, num_cells, 2, ans));
+    for (i = 0, bad = 0; i < num_cells; i++) bad += ans[ANSWER_WORDS * i] != flags[i];
+    CHECK_MSG(bad == 0, "%s / %s / %s: %lu of %lu lookups differ", t->scene, t->layout, PROGRAM_NAMES[t->program],
+              (unsigned long)bad, (unsigned long)num_cells);
+done:
+    free(q);
+    free(ans);
+    free(hits);
+    free(flags);
+}
+
+typedef struct layout_opt {
+    const char *name;
+    int geometry;
+    uint32_t leaf_side;
+    int force_plain, force_dac;
+    dacvox_blob_choice unique, inline_masks;
+} layout_opt;
+
+static const layout_opt LAYOUTS[] = {
+    {"colour 2^3", 0, 2, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
+    {"geometry 2^3", 1, 2, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
+    {"colour 2^3 dac+unique", 0, 2, 0, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO},
+    {"colour 4^3 plain", 0, 4, 1, 0, DACVOX_BLOB_NEVER, DACVOX_BLOB_AUTO},
+    {"geometry 2^3 table", 1, 2, 0, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_NEVER},
+    {"geometry 4^3", 1, 4, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
+};
+
+static dacvox_dag *build_dag(const char *name, const dacvox_voxel *v, size_t n, int geometry, uint32_t leaf_side)
+{
+    dacvox_build_options bo;
+    dacvox_dag *dag = NULL;
+    dacvox_error err;
+    dacvox_build_options_defaults(&bo);
+    bo.geometry_only = geometry;
+    bo.leaf_side = leaf_side;
+    if (dacvox_dag_build_voxels(v, n, &bo, &dag, &err) != DACVOX_OK) fprintf(stderr, "%s: %s\n", name, err.message);
+    return dag;
+}
+
+/* All programs and layouts (the first two layouts only when !all) on one voxel set. */
+static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, size_t n, uint64_t seed, int all)
+{
+    tt_grid grid;
+    tu_rng rng;
+    tt_ray *tr = (tt_ray *)malloc(RAYS * sizeof *tr);
+    dacvox_ray *rays = (dacvox_ray *)malloc(RAYS * sizeof *rays);
+    int32_t *cells;
+    size_t i, num_cells = 0, max_cells = 60000, li;
+    int64_t x, y, z;
+    CHECK(tr && rays && tt_grid_init(&grid, v, n));
+    if (!tr || !rays || !grid.cells) return;
+    tu_rng_seed(&rng, seed);
+    tt_make_rays(&rng, &grid, v, n, tr, RAYS);
+    for (i = 0; i < RAYS; i++) {
+        memcpy(rays[i].origin, tr[i].o, sizeof tr[i].o);
+        memcpy(rays[i].dir, tr[i].d, sizeof tr[i].d);
+        rays[i].t_max = tr[i].t_max;
+    }
+    /* lookups: every cell of the box and its border when small, else random ones */
+    cells = (int32_t *)malloc(max_cells * 3 * sizeof *cells);
+    CHECK(cells != NULL);
+    if (!cells) return;
+    if ((grid.size[0] + 2) * (grid.size[1] + 2) * (grid.size[2] + 2) <= (int64_t)max_cells) {
+        for (z = (int64_t)grid.min[2] - 1; z <= (int64_t)grid.max[2] + 1; z++)
+            for (y = (int64_t)grid.min[1] - 1; y <= (int64_t)grid.max[1] + 1; y++)
+                for (x = (int64_t)grid.min[0] - 1; x <= (int64_t)grid.max[0] + 1; x++) {
+                    cells[3 * num_cells] = (int32_t)x;
+                    cells[3 * num_cells + 1] = (int32_t)y;
+                    cells[3 * num_cells + 2] = (int32_t)z;
+                    num_cells++;
+                }
+    } else {
+        for (; num_cells < max_cells; num_cells++) {
+            int a;
+            for (a = 0; a < 3; a++)
+                cells[3 * num_cells + a] = (int32_t)(grid.min[a] + (int64_t)tu_rng_below(&rng, (uint32_t)grid.size[a]));
+            if (num_cells % 2 && n) { /* half of them on voxels */
+                const dacvox_voxel *p = &v[tu_rng_below(&rng, (uint32_t)n)];
+                cells[3 * num_cells] = p->x;
+                cells[3 * num_cells + 1] = p->y;
+                cells[3 * num_cells + 2] = p->z;
+            }
+        }
+    }
+    for (li = 0; li < (all ? sizeof LAYOUTS / sizeof LAYOUTS[0] : 2); li++) {
+        const layout_opt *lo = &LAYOUTS[li];
+        dacvox_dag *dag = build_dag(name, v, n, lo->geometry, lo->leaf_side);
+        dacvox_blob_options o;
+        dacvox_traversal trav;
+        uint32_t *words = NULL;
+        size_t num = 0;
+        target t;
+        int p;
+        CHECK(dag != NULL);
+        if (!dag) continue;
+        dacvox_blob_options_defaults(&o);
+        o.force_plain = lo->force_plain;
+        o.force_dac = lo->force_dac;
+        o.unique_children = lo->unique;
+        o.leaf_masks_inline = lo->geometry && lo->leaf_side == 2 ? lo->inline_masks : DACVOX_BLOB_AUTO;
+        CHECK_STATUS(dacvox_blob_encode(dag, NULL, NULL, 0, &o, &words, &num, NULL), DACVOX_OK);
+        dacvox_dag_destroy(dag);
+        if (!words) continue;
+        CHECK_STATUS(dacvox_traversal_init(&trav, words, num, NULL), DACVOX_OK);
+        for (p = BLOB; p <= BLOB_SHARED; p++) {
+            if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
+            memset(&t, 0, sizeof t);
+            t.scene = name;
+            t.layout = lo->name;
+            t.program = p;
+            t.words = words;
+            t.num_words = num;
+            t.tr = &trav;
+            compare(g, &t, rays, RAYS, cells, num_cells);
+        }
+        dacvox_free(NULL, words);
+    }
+    {
+        dacvox_dag *dag = build_dag(name, v, n, 1, 4);
+        dv_svdag32 sv;
+        target t;
+        CHECK(dag && dv_svdag32_build(dag, NULL, &sv, NULL) == DACVOX_OK);
+        dacvox_dag_destroy(dag);
+        memset(&t, 0, sizeof t);
+        t.scene = name;
+        t.layout = "svdag32";
+        t.program = SVDAG32;
+        t.words = sv.words;
+        t.num_words = sv.word_count;
+        t.sv = &sv;
+        compare(g, &t, rays, RAYS, cells, num_cells);
+        dv_svdag32_free(&sv);
+    }
+    printf("%-40s %8lu voxels: compared\n", name, (unsigned long)n);
+    free(cells);
+    free(tr);
+    free(rays);
+    tt_grid_free(&grid);
+}
+
+static void generated(gpu_state *g, dacvox_generator_kind kind, uint32_t size, uint32_t level, uint64_t seed,
+                      int all)
+{
+    dacvox_generator gen;
+    dacvox_voxel *v = NULL;
+    uint64_t n = 0;
+    char name[64];
+    dacvox_generator_defaults(&gen, kind);
+    gen.size = size;
+    gen.level = level;
+    gen.seed = seed;
+    snprintf(name, sizeof name, "%s %u", dacvox_generator_kind_name(kind),
+             (unsigned)(kind == DACVOX_GEN_MENGER ? level : size));
+    CHECK_STATUS(dacvox_generate_voxels(&gen, &v, &n, NULL), DACVOX_OK);
+    if (v) run_scene(g, name, v, (size_t)n, seed + size + level, all);
+    dacvox_free(NULL, v);
+}
+
+static void corpus_model(gpu_state *g, const char *dir, const char *file, uint64_t seed)
+{
+    char path[512];
+    dacvox_scene *scene = NULL;
+    dacvox_error err;
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    if (dacvox_vox_read_file(path, NULL, &scene, &err) != DACVOX_OK) {
+        CHECK_MSG(0, "%s: %s", path, err.message);
+        return;
+    }
+    run_scene(g, file, scene->voxels, (size_t)scene->num_voxels, seed, 0);
+    dacvox_scene_destroy(scene);
+}
+
+int main(void)
+{
+    gpu_state g;
+    dacvox_gpu_options go;
+    dacvox_error err;
+    dacvox_status st;
+    const char *dir = tu_corpus_dir();
+    char log[4096];
+    int p;
+
+    memset(&g, 0, sizeof g);
+    dacvox_gpu_options_defaults(&go);
+    go.shader_cache_dir = tu_tmp_path("mesa_shader_cache");
+    st = dacvox_gpu_create(&go, &g.gpu, &err);
+    if (st == DACVOX_ERROR_UNSUPPORTED) return tu_skip("test_gpu_traverse", err.message);
+    CHECK_STATUS(st, DACVOX_OK);
+    if (st != DACVOX_OK) return tu_finish("test_gpu_traverse");
+    printf("GPU: %s\n", dacvox_gpu_describe(g.gpu));
+    for (p = 0; p < PROGRAMS; p++) {
+        const char *src[4];
+        src[0] = SHADER_HEAD;
+        src[1] = PROGRAM_DEFINES[p];
+        src[2] = dacvox_gpu_glsl_source();
+        src[3] = SHADER_MAIN;
+        st = dacvox_gpu_program_create(g.gpu, src, 4, &g.program[p], log, sizeof log, &err);
+        CHECK_MSG(st == DACVOX_OK, "%s: %s\n%s", PROGRAM_NAMES[p], err.message, log);
+    }
+    if (tu_failures == 0) {
+        generated(&g, DACVOX_GEN_MENGER, 0, 3, 1, 1);
+        generated(&g, DACVOX_GEN_SPHERE, 21, 0, 2, 1);
+        generated(&g, DACVOX_GEN_SHELL, 30, 0, 3, 0);
+        generated(&g, DACVOX_GEN_TERRAIN, 40, 0, 4, 0);
+        generated(&g, DACVOX_GEN_COLOR_TEST, 0, 0, 5, 0);
+        if (dir) {
+            corpus_model(&g, dir, "voxel-model/chr_knight.vox", 6);
+            corpus_model(&g, dir, "voxel-model/T-Rex.vox", 7);
+            corpus_model(&g, dir, "thesis/castle.vox", 8);
+            corpus_model(&g, dir, "thesis/teapot.vox", 9);
+            corpus_model(&g, dir, "voxel-model/maze.vox", 10);
+        } else {
+            printf("shared corpus absent: corpus models skipped\n");
+        }
+        printf("%llu rays, %llu hits; t bit-equal on %llu of them\n", (unsigned long long)g.rays,
+               (unsigned long long)g.hits, (unsigned long long)g.bit_equal_t);
+    }
+    for (p = 0; p < PROGRAMS; p++) dacvox_gpu_program_destroy(g.program[p]);
+    dacvox_gpu_destroy(g.gpu);
+    return tu_finish("test_gpu_traverse");
+}
+#endif

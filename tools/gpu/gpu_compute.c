@@ -1,0 +1,251 @@
+/* Compute programs, uniforms, shader storage buffers and timed dispatches. */
+#include "gpu_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* The first line of a driver log, for the one-line error message. */
+static void first_line(const char *log, char *line, size_t size)
+{
+    size_t n = 0;
+    while (log[n] && log[n] != '\n' && n + 1 < size) {
+        line[n] = log[n];
+        n++;
+    }
+    line[n] = '\0';
+}
+
+/* The shader's or program's info log into log (if any), its first line into err. */
+static dacvox_status build_failure(dacvox_gpu *gpu, GLuint id, int is_program, const char *what, char *log,
+                                   size_t log_size, dacvox_error *err)
+{
+    char line[200];
+    GLint len = 0;
+    char *text;
+    dv_gl *gl = &gpu->gl;
+    if (is_program) gl->GetProgramiv(id, GL_INFO_LOG_LENGTH, &len);
+    else gl->GetShaderiv(id, GL_INFO_LOG_LENGTH, &len);
+    text = (char *)calloc((size_t)(len > 0 ? len : 0) + 1, 1);
+    if (text && len > 0) {
+        if (is_program) gl->GetProgramInfoLog(id, len, NULL, text);
+        else gl->GetShaderInfoLog(id, len, NULL, text);
+    }
+    first_line(text ? text : "", line, sizeof line);
+    if (log && log_size) {
+        size_t n = text ? strlen(text) : 0;
+        if (n >= log_size) n = log_size - 1;
+        if (n) memcpy(log, text, n);
+        log[n] = '\0';
+    }
+    free(text);
+    return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "%s failed: %s", what, line[0] ? line : "(no log)");
+}
+
+dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sources, size_t count,
+                                        dacvox_gpu_program **program, char *log, size_t log_size,
+                                        dacvox_error *err)
+{
+    dv_gl *gl;
+    GLuint shader, prog;
+    GLint ok = 0;
+    dacvox_status st;
+    dacvox_gpu_program *p;
+    if (program) *program = NULL;
+    if (log && log_size) log[0] = '\0';
+    if (!gpu || !sources || !count || !program || count > 64)
+        return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "bad program arguments");
+    gl = &gpu->gl;
+    shader = gl->CreateShader(GL_COMPUTE_SHADER);
+    if (!shader) return dv_gpu_error(err, DACVOX_ERROR_INTERNAL, "glCreateShader failed");
+    gl->ShaderSource(shader, (GLsizei)count, (const GLchar *const *)sources, NULL);
+    gl->CompileShader(shader);
+    gl->GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        st = build_failure(gpu, shader, 0, "compute shader compile", log, log_size, err);
+        gl->DeleteShader(shader);
+        return st;
+    }
+    prog = gl->CreateProgram();
+    gl->AttachShader(prog, shader);
+    gl->LinkProgram(prog);
+    gl->DeleteShader(shader); /* stays alive while attached */
+    gl->GetProgramiv(prog, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        st = build_failure(gpu, prog, 1, "program link", log, log_size, err);
+        gl->DeleteProgram(prog);
+        return st;
+    }
+    p = (dacvox_gpu_program *)calloc(1, sizeof *p);
+    if (!p) {
+        gl->DeleteProgram(prog);
+        return dv_gpu_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
+    }
+    p->gpu = gpu;
+    p->id = prog;
+    *program = p;
+    return dv_gpu_check(gpu, "program", err);
+}
+
+void dacvox_gpu_program_destroy(dacvox_gpu_program *program)
+{
+    if (!program) return;
+    program->gpu->gl.DeleteProgram(program->id);
+    free(program);
+}
+
+static dacvox_status location(dacvox_gpu_program *program, const char *name, GLint *loc, dacvox_error *err)
+{
+    if (!program || !name) return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "NULL argument");
+    *loc = program->gpu->gl.GetUniformLocation(program->id, name);
+    if (*loc < 0) return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "no active uniform \"%.64s\"", name);
+    return DACVOX_OK;
+}
+
+dacvox_status dacvox_gpu_set_uint(dacvox_gpu_program *program, const char *name, uint32_t value, dacvox_error *err)
+{
+    GLint loc;
+    dacvox_status st = location(program, name, &loc, err);
+    if (st != DACVOX_OK) return st;
+    program->gpu->gl.ProgramUniform1ui(program->id, loc, value);
+    return dv_gpu_check(program->gpu, name, err);
+}
+
+dacvox_status dacvox_gpu_set_int(dacvox_gpu_program *program, const char *name, int32_t value, dacvox_error *err)
+{
+    GLint loc;
+    dacvox_status st = location(program, name, &loc, err);
+    if (st != DACVOX_OK) return st;
+    program->gpu->gl.ProgramUniform1i(program->id, loc, value);
+    return dv_gpu_check(program->gpu, name, err);
+}
+
+dacvox_status dacvox_gpu_set_floats(dacvox_gpu_program *program, const char *name, const float *values,
+                                    unsigned count, dacvox_error *err)
+{
+    GLint loc;
+    dv_gl *gl;
+    dacvox_status st;
+    if (!values || count < 1 || count > 4) return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "1 to 4 floats");
+    if ((st = location(program, name, &loc, err)) != DACVOX_OK) return st;
+    gl = &program->gpu->gl;
+    if (count == 1) gl->ProgramUniform1fv(program->id, loc, 1, values);
+    else if (count == 2) gl->ProgramUniform2fv(program->id, loc, 1, values);
+    else if (count == 3) gl->ProgramUniform3fv(program->id, loc, 1, values);
+    else gl->ProgramUniform4fv(program->id, loc, 1, values);
+    return dv_gpu_check(program->gpu, name, err);
+}
+
+dacvox_status dacvox_gpu_buffer_create(dacvox_gpu *gpu, const void *data, size_t bytes, dacvox_gpu_buffer **buffer,
+                                       dacvox_error *err)
+{
+    dacvox_gpu_buffer *b;
+    dv_gl *gl;
+    dacvox_status st;
+    void *zeros = NULL;
+    if (buffer) *buffer = NULL;
+    if (!gpu || !buffer || bytes == 0) return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "bad buffer arguments");
+    if ((uint64_t)bytes > gpu->max_buffer_bytes)
+        return dv_gpu_error(err, DACVOX_ERROR_LIMIT, "%llu bytes: the driver's storage blocks hold at most %llu",
+                            (unsigned long long)bytes, (unsigned long long)gpu->max_buffer_bytes);
+    if (!data && !(data = zeros = calloc(bytes, 1))) return dv_gpu_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
+    b = (dacvox_gpu_buffer *)calloc(1, sizeof *b);
+    if (!b) {
+        free(zeros);
+        return dv_gpu_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
+    }
+    gl = &gpu->gl;
+    b->gpu = gpu;
+    b->bytes = bytes;
+    gl->GenBuffers(1, &b->id);
+    gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, b->id);
+    gl->BufferData(GL_SHADER_STORAGE_BUFFER, (GLsizeiptr)bytes, data, GL_DYNAMIC_COPY);
+    gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    free(zeros);
+    if ((st = dv_gpu_check(gpu, "buffer", err)) != DACVOX_OK) {
+        dacvox_gpu_buffer_destroy(b);
+        return st;
+    }
+    *buffer = b;
+    return DACVOX_OK;
+}
+
+void dacvox_gpu_buffer_destroy(dacvox_gpu_buffer *buffer)
+{
+    if (!buffer) return;
+    buffer->gpu->gl.DeleteBuffers(1, &buffer->id);
+    free(buffer);
+}
+
+size_t dacvox_gpu_buffer_size(const dacvox_gpu_buffer *buffer) { return buffer ? buffer->bytes : 0; }
+
+static dacvox_status check_range(const dacvox_gpu_buffer *b, size_t offset, const void *p, size_t bytes,
+                                 dacvox_error *err)
+{
+    if (!b || (bytes && !p) || offset > b->bytes || bytes > b->bytes - offset)
+        return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "bad buffer range");
+    return DACVOX_OK;
+}
+
+dacvox_status dacvox_gpu_buffer_write(dacvox_gpu_buffer *buffer, size_t offset, const void *data, size_t bytes,
+                                      dacvox_error *err)
+{
+    dacvox_status st = check_range(buffer, offset, data, bytes, err);
+    dv_gl *gl;
+    if (st != DACVOX_OK || bytes == 0) return st;
+    gl = &buffer->gpu->gl;
+    gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer->id);
+    gl->BufferSubData(GL_SHADER_STORAGE_BUFFER, (GLintptr)offset, (GLsizeiptr)bytes, data);
+    gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    return dv_gpu_check(buffer->gpu, "buffer write", err);
+}
+
+dacvox_status dacvox_gpu_buffer_read(dacvox_gpu_buffer *buffer, size_t offset, void *out, size_t bytes,
+                                     dacvox_error *err)
+{
+    dacvox_status st = check_range(buffer, offset, out, bytes, err);
+    dv_gl *gl;
+    if (st != DACVOX_OK || bytes == 0) return st;
+    gl = &buffer->gpu->gl;
+    gl->MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer->id);
+    gl->GetBufferSubData(GL_SHADER_STORAGE_BUFFER, (GLintptr)offset, (GLsizeiptr)bytes, out);
+    gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    return dv_gpu_check(buffer->gpu, "buffer read", err);
+}
+
+dacvox_status dacvox_gpu_dispatch(dacvox_gpu_program *program, dacvox_gpu_buffer *const *buffers, size_t count,
+                                  uint32_t groups_x, uint32_t groups_y, uint32_t groups_z, double *seconds,
+                                  dacvox_error *err)
+{
+    dacvox_gpu *gpu;
+    dv_gl *gl;
+    GLuint query = 0;
+    size_t i;
+    if (!program || (count && !buffers))
+        return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "NULL argument");
+    gpu = program->gpu;
+    gl = &gpu->gl;
+    if (groups_x > gpu->max_groups[0] || groups_y > gpu->max_groups[1] || groups_z > gpu->max_groups[2])
+        return dv_gpu_error(err, DACVOX_ERROR_LIMIT, "%lu x %lu x %lu work groups: the driver allows %lu x %lu x %lu",
+                            (unsigned long)groups_x, (unsigned long)groups_y, (unsigned long)groups_z,
+                            (unsigned long)gpu->max_groups[0], (unsigned long)gpu->max_groups[1],
+                            (unsigned long)gpu->max_groups[2]);
+    gl->UseProgram(program->id);
+    for (i = 0; i < count; i++)
+        if (buffers[i]) gl->BindBufferBase(GL_SHADER_STORAGE_BUFFER, (GLuint)i, buffers[i]->id);
+    if (seconds) {
+        gl->GenQueries(1, &query);
+        gl->BeginQuery(GL_TIME_ELAPSED, query);
+    }
+    gl->DispatchCompute(groups_x, groups_y, groups_z);
+    gl->MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    if (seconds) {
+        GLuint64 ns = 0;
+        gl->EndQuery(GL_TIME_ELAPSED);
+        gl->GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+        gl->DeleteQueries(1, &query);
+        *seconds = (double)ns * 1e-9;
+    }
+    gl->UseProgram(0);
+    return dv_gpu_check(gpu, "dispatch", err);
+}
