@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The README's main command: installs what is missing, builds, generates a scene and
-# prints what the library makes of it.
+# The README's main command: installs what is missing, builds, generates a scene,
+# converts it to a .dacvox blob and prints what the library makes of it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$PWD"
@@ -12,3 +12,6 @@ OUT="$ROOT/build/demo"
 mkdir -p "$OUT"
 "$DV" generate terrain --size 256 --seed 7 -o "$OUT/terrain.vox"
 "$DV" info "$OUT/terrain.vox"
+"$DV" convert "$OUT/terrain.vox" "$OUT/terrain.dacvox"
+"$DV" validate "$OUT/terrain.dacvox"
+"$DV" info "$OUT/terrain.dacvox"
