@@ -1,6 +1,7 @@
 /* CPU renderer of pixel rectangles: primary ray per pixel, palette colour, Lambert + ambient
- * under one directional light, optional shadow rays. The GPU render shader mirrors shade(). */
+ * under one directional light, optional shadow rays. The GPU render shader mirrors shade_batch(). */
 #include "dacvox/render.h"
+#include "blob_layout.h"
 #include "util.h"
 
 #include <math.h>
@@ -26,21 +27,63 @@ void dacvox_render_options_defaults(dacvox_render_options *options)
     options->background.a = 255;
 }
 
+/* Rays are traced in batches of this many pixels: the tracer's loops run over arrays. */
+#define DV_RENDER_BATCH 64
+
+static void blob_first_hits(const void *scene, const dacvox_ray *rays, size_t count, dacvox_hit *hits)
+{
+    dacvox_trace_first_hits((const dacvox_traversal *)scene, rays, count, hits, NULL, NULL);
+}
+
+static void blob_any_hits(const void *scene, const dacvox_ray *rays, size_t count, uint8_t *occluded)
+{
+    dacvox_trace_any_hits((const dacvox_traversal *)scene, rays, count, occluded, NULL, NULL);
+}
+
+void dacvox_tracer_blob(dacvox_tracer *tracer, const dacvox_traversal *traversal)
+{
+    uint32_t i, n = 0, at = 0;
+    if (!tracer) return;
+    memset(tracer, 0, sizeof *tracer);
+    tracer->first_hits = blob_first_hits;
+    tracer->any_hits = blob_any_hits;
+    tracer->scene = traversal;
+    if (traversal && traversal->words && traversal->num_words > DV_BLOB_HDR_PALETTE_WORDS) {
+        at = traversal->words[DV_BLOB_HDR_PALETTE_OFFSET];
+        n = traversal->words[DV_BLOB_HDR_PALETTE_WORDS];
+        if (n > 256 || at == 0 || at > traversal->num_words || n > traversal->num_words - at) n = 0;
+    }
+    for (i = 0; i < 256; i++) {
+        dacvox_rgba *c = &tracer->palette[i];
+        if (i < n) {
+            uint32_t w = traversal->words[at + i];
+            c->r = (uint8_t)w;
+            c->g = (uint8_t)(w >> 8);
+            c->b = (uint8_t)(w >> 16);
+            c->a = (uint8_t)(w >> 24);
+        } else {
+            c->r = DACVOX_RENDER_GREY_R;
+            c->g = DACVOX_RENDER_GREY_G;
+            c->b = DACVOX_RENDER_GREY_B;
+            c->a = 255;
+        }
+    }
+}
+
 typedef struct shade_ctx {
     const dacvox_tracer *tracer;
     float light[3]; /* unit length */
     float ambient;
     int shadows;
     dacvox_rgba background;
-    dacvox_render_stats *stats;
 } shade_ctx;
 
 /* The point 1/64 outside the face of hit->cell that the ray entered, on the ray where possible. */
-static void face_point(const float o[3], const float d[3], const dacvox_tracer_hit *hit, float p[3])
+static void face_point(const dacvox_ray *ray, const dacvox_hit *hit, float p[3])
 {
     int i;
     for (i = 0; i < 3; i++) {
-        float lo = (float)hit->cell[i], hi = lo + 1.0f, v = o[i] + hit->t * d[i];
+        float lo = (float)hit->cell[i], hi = lo + 1.0f, v = ray->origin[i] + hit->t * ray->dir[i];
         if (hit->normal[i] > 0) v = hi + DV_SHADOW_OFFSET;
         else if (hit->normal[i] < 0) v = lo - DV_SHADOW_OFFSET;
         else if (v < lo) v = lo;
@@ -57,38 +100,59 @@ static uint8_t scale_channel(uint8_t c, float k)
     return (uint8_t)v;
 }
 
-static void shade(const shade_ctx *s, const float o[3], const float d[3], uint8_t *px)
+/* Traces and shades n rays; pixel i goes to out[i]. */
+static void shade_batch(const shade_ctx *s, const dacvox_ray *rays, size_t n, uint8_t *const *out,
+                        dacvox_render_stats *st)
 {
-    dacvox_tracer_hit hit;
-    float k;
-    s->stats->primary_rays++;
-    if (!s->tracer->first_hit(s->tracer->scene, o, d, &hit)) {
-        px[0] = s->background.r;
-        px[1] = s->background.g;
-        px[2] = s->background.b;
-        px[3] = 255;
-        return;
-    }
-    s->stats->hits++;
-    if (hit.normal[0] == 0 && hit.normal[1] == 0 && hit.normal[2] == 0) {
-        k = 1.0f; /* the ray starts inside a cell: no face to light */
-    } else {
-        float lambert = (float)hit.normal[0] * s->light[0] + (float)hit.normal[1] * s->light[1] +
-                        (float)hit.normal[2] * s->light[2];
+    dacvox_hit hits[DV_RENDER_BATCH];
+    dacvox_ray shadow[DV_RENDER_BATCH];
+    uint8_t occluded[DV_RENDER_BATCH];
+    float k[DV_RENDER_BATCH];
+    size_t which[DV_RENDER_BATCH], i, m = 0;
+    s->tracer->first_hits(s->tracer->scene, rays, n, hits);
+    for (i = 0; i < n; i++) {
+        const dacvox_hit *h = &hits[i];
+        float lambert;
+        k[i] = 0.0f;
+        if (!h->hit) continue;
+        st->hits++;
+        if (h->normal[0] == 0 && h->normal[1] == 0 && h->normal[2] == 0) {
+            k[i] = 1.0f; /* the ray starts inside a cell: no face to light */
+            continue;
+        }
+        lambert = (float)h->normal[0] * s->light[0] + (float)h->normal[1] * s->light[1] +
+                  (float)h->normal[2] * s->light[2];
         if (lambert <= 0.0f) lambert = 0.0f;
         else if (s->shadows) {
-            float p[3];
-            face_point(o, d, &hit, p);
-            s->stats->shadow_rays++;
-            if (s->tracer->any_hit(s->tracer->scene, p, s->light, INFINITY)) lambert = 0.0f;
+            face_point(&rays[i], h, shadow[m].origin);
+            memcpy(shadow[m].dir, s->light, sizeof s->light);
+            shadow[m].t_max = INFINITY;
+            which[m++] = i;
         }
-        k = s->ambient + (1.0f - s->ambient) * lambert;
+        k[i] = lambert;
     }
-    {
-        dacvox_rgba c = s->tracer->palette[hit.c & 255u];
-        px[0] = scale_channel(c.r, k);
-        px[1] = scale_channel(c.g, k);
-        px[2] = scale_channel(c.b, k);
+    if (m) {
+        s->tracer->any_hits(s->tracer->scene, shadow, m, occluded);
+        for (i = 0; i < m; i++)
+            if (occluded[i]) k[which[i]] = 0.0f;
+    }
+    st->primary_rays += n;
+    st->shadow_rays += m;
+    for (i = 0; i < n; i++) {
+        uint8_t *px = out[i];
+        if (!hits[i].hit) {
+            px[0] = s->background.r;
+            px[1] = s->background.g;
+            px[2] = s->background.b;
+        } else {
+            const dacvox_hit *h = &hits[i];
+            dacvox_rgba c = s->tracer->palette[h->color & 255u];
+            int inside = h->normal[0] == 0 && h->normal[1] == 0 && h->normal[2] == 0;
+            float f = inside ? 1.0f : s->ambient + (1.0f - s->ambient) * k[i];
+            px[0] = scale_channel(c.r, f);
+            px[1] = scale_channel(c.g, f);
+            px[2] = scale_channel(c.b, f);
+        }
         px[3] = 255;
     }
 }
@@ -105,7 +169,7 @@ dacvox_status dacvox_render_rect(const dacvox_tracer *tracer, const dacvox_camer
     dacvox_status st;
     float len;
     uint32_t i, j;
-    if (!tracer || !tracer->first_hit || !tracer->any_hit || !cam || (!rgba && w && h))
+    if (!tracer || !tracer->first_hits || !tracer->any_hits || !cam || (!rgba && w && h))
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "render", DACVOX_NO_OFFSET, "NULL argument");
     if (!options) {
         dacvox_render_options_defaults(&defaults);
@@ -136,14 +200,23 @@ dacvox_status dacvox_render_rect(const dacvox_tracer *tracer, const dacvox_camer
     s.shadows = options->shadows;
     s.background = options->background;
     memset(&local, 0, sizeof local);
-    s.stats = &local;
-    for (j = 0; j < h; j++) {
-        uint8_t *row = rgba + (size_t)j * row_stride;
-        for (i = 0; i < w; i++) {
-            float o[3], d[3];
-            dacvox_camera_ray(&frame, x0 + i, y0 + j, o, d);
-            shade(&s, o, d, row + 4 * (size_t)i);
+    {
+        dacvox_ray rays[DV_RENDER_BATCH];
+        uint8_t *out[DV_RENDER_BATCH];
+        size_t n = 0;
+        for (j = 0; j < h; j++) {
+            uint8_t *row = rgba + (size_t)j * row_stride;
+            for (i = 0; i < w; i++) {
+                dacvox_camera_ray(&frame, x0 + i, y0 + j, rays[n].origin, rays[n].dir);
+                rays[n].t_max = INFINITY;
+                out[n++] = row + 4 * (size_t)i;
+                if (n == DV_RENDER_BATCH) {
+                    shade_batch(&s, rays, n, out, &local);
+                    n = 0;
+                }
+            }
         }
+        if (n) shade_batch(&s, rays, n, out, &local);
     }
     if (stats) {
         stats->primary_rays += local.primary_rays;

@@ -54,35 +54,46 @@ static int first_hit_d(const cells *s, const double o[3], const double d[3], dou
     return found;
 }
 
-static int test_first_hit(const void *scene, const float of[3], const float df[3], dacvox_tracer_hit *hit)
+static void test_first_hits(const void *scene, const dacvox_ray *rays, size_t count, dacvox_hit *hits)
 {
     const cells *s = (const cells *)scene;
-    double o[3] = {of[0], of[1], of[2]}, d[3] = {df[0], df[1], df[2]}, t;
-    int n[3], w, i;
-    if (!first_hit_d(s, o, d, &t, n, &w)) return 0;
-    hit->t = (float)t;
-    for (i = 0; i < 3; i++) {
-        hit->cell[i] = s->c[w][i];
-        hit->normal[i] = n[i];
+    size_t r;
+    for (r = 0; r < count; r++) {
+        double o[3], d[3], t;
+        int n[3], w, i;
+        dacvox_hit *hit = &hits[r];
+        for (i = 0; i < 3; i++) {
+            o[i] = rays[r].origin[i];
+            d[i] = rays[r].dir[i];
+        }
+        memset(hit, 0, sizeof *hit);
+        if (!first_hit_d(s, o, d, &t, n, &w) || t > rays[r].t_max) continue;
+        hit->hit = 1;
+        hit->t = (float)t;
+        for (i = 0; i < 3; i++) {
+            hit->cell[i] = s->c[w][i];
+            hit->normal[i] = n[i];
+        }
+        hit->color = (uint32_t)s->c[w][3];
     }
-    hit->c = (uint32_t)s->c[w][3];
-    return 1;
 }
 
-static int test_any_hit(const void *scene, const float of[3], const float df[3], float t_max)
+static void test_any_hits(const void *scene, const dacvox_ray *rays, size_t count, uint8_t *occluded)
 {
-    const cells *s = (const cells *)scene;
-    double o[3] = {of[0], of[1], of[2]}, d[3] = {df[0], df[1], df[2]}, t;
-    int n[3], w;
-    return first_hit_d(s, o, d, &t, n, &w) && t <= t_max;
+    size_t r;
+    for (r = 0; r < count; r++) {
+        dacvox_hit h;
+        test_first_hits(scene, &rays[r], 1, &h);
+        occluded[r] = (uint8_t)h.hit;
+    }
 }
 
 static void make_tracer(dacvox_tracer *tr, const cells *s)
 {
     int i;
     memset(tr, 0, sizeof *tr);
-    tr->first_hit = test_first_hit;
-    tr->any_hit = test_any_hit;
+    tr->first_hits = test_first_hits;
+    tr->any_hits = test_any_hits;
     tr->scene = s;
     for (i = 0; i < 256; i++) {
         tr->palette[i].r = (uint8_t)i;

@@ -72,26 +72,29 @@ DACVOX_API void dacvox_camera_ray(const dacvox_ray_frame *frame, uint32_t px, ui
 
 /* ---- rendering ---- */
 
-/* What a first-hit query reports: the ray o + t * d enters cell `cell` through the face whose
- * outward normal is `normal` (one axis, -1 or +1; all zero when the ray starts inside the solid
- * cell, t = 0), and the cell holds palette index c (1..255). */
-typedef struct dacvox_tracer_hit {
-    float t;
-    int32_t cell[3];
-    int32_t normal[3];
-    uint32_t c;
-} dacvox_tracer_hit;
+/* dacvox/traverse.h's types, declared here so that the two headers may come in either order. */
+struct dacvox_ray;
+struct dacvox_hit;
+struct dacvox_traversal;
 
-/* An intersector the renderer calls; scene is passed back unchanged. Both functions must be
- * safe to call from several threads at once.
- *   first_hit: 1 and *hit filled when o + t * d (t >= 0) meets a solid cell, else 0.
- *   any_hit:   1 when o + t * d meets a solid cell for some 0 <= t <= t_max (shadow rays). */
+/* An intersector the renderer calls with batches of rays (dacvox/traverse.h's types); scene is
+ * passed back unchanged. Both functions must be safe to call from several threads at once and
+ * must answer every ray as dacvox_trace_first_hits / dacvox_trace_any_hits do. */
 typedef struct dacvox_tracer {
-    int (*first_hit)(const void *scene, const float origin[3], const float dir[3], dacvox_tracer_hit *hit);
-    int (*any_hit)(const void *scene, const float origin[3], const float dir[3], float t_max);
+    void (*first_hits)(const void *scene, const struct dacvox_ray *rays, size_t count, struct dacvox_hit *hits);
+    void (*any_hits)(const void *scene, const struct dacvox_ray *rays, size_t count, uint8_t *occluded);
     const void *scene;
     dacvox_rgba palette[256]; /* colour of each palette index (alpha ignored) */
 } dacvox_tracer;
+
+/* Colour of cells without a palette (geometry-only blobs, the SVDAG32 baseline). */
+#define DACVOX_RENDER_GREY_R 200
+#define DACVOX_RENDER_GREY_G 196
+#define DACVOX_RENDER_GREY_B 186
+
+/* A tracer over an initialised traversal (which must outlive it), with the blob's palette
+ * (entries it lacks, or all of them in a geometry-only blob, are the grey above). */
+DACVOX_API void dacvox_tracer_blob(dacvox_tracer *tracer, const struct dacvox_traversal *traversal);
 
 typedef struct dacvox_render_options {
     size_t struct_size;      /* sizeof(dacvox_render_options) */
