@@ -26,6 +26,7 @@ typedef struct encoder {
     level_plan lp[DACVOX_DAG_MAX_LEVELS];
     int inline_masks;
     const dacvox_rgba *palette;
+    uint32_t palette_words; /* entries 0..highest colour index the cells read, 0 without palette */
     const dacvox_material *materials;
     uint32_t order[256];    /* materials stored, by palette index: indices into materials */
     uint32_t num_materials;
@@ -60,25 +61,36 @@ static dacvox_status oom(dacvox_error *err)
     return dv_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "encode", DACVOX_NO_OFFSET, "out of memory");
 }
 
+/* Marks the colour indices a lookup can return (the leaf bytes of a colour DAG; 1 for every cell
+ * of a geometry-only one) and returns the highest, 0 when the DAG is empty. */
+static uint32_t colours_used(const dv_dag *dag, uint8_t used[256])
+{
+    uint32_t c, highest = 0;
+    memset(used, 0, 256);
+    if (dag->geometry_only) {
+        used[1] = dag->voxel_count != 0;
+    } else {
+        size_t b, nbytes = (size_t)dag->leaf_count * dag->leaf_bytes;
+        for (b = 0; b < nbytes; b++) used[dag->leaves[b]] = 1;
+    }
+    for (c = 1; c < 256; c++)
+        if (used[c]) highest = c;
+    return highest;
+}
+
 /* Which materials to store: all given (keep_all_materials), else the non-diffuse materials of
  * colours the DAG uses (MagicaVoxel writes a MATL for every index, with stale parameters a
  * diffuse surface ignores). Checks them; orders them by palette index. */
-static dacvox_status select_materials(encoder *e, const dacvox_material *materials, uint32_t num, dacvox_error *err)
+static dacvox_status select_materials(encoder *e, const uint8_t used[256], const dacvox_material *materials,
+                                      uint32_t num, dacvox_error *err)
 {
-    const dv_dag *dag = e->dag;
     int32_t slot[256];
-    uint8_t used[256];
     uint32_t i;
     if (num && !materials)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "encode", DACVOX_NO_OFFSET, "materials is NULL");
     if (num > 256)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "encode", DACVOX_NO_OFFSET,
                         "%lu materials: at most one per palette index (256)", (unsigned long)num);
-    memset(used, 0, sizeof used);
-    if (!dag->geometry_only) {
-        size_t b, nbytes = (size_t)dag->leaf_count * dag->leaf_bytes;
-        for (b = 0; b < nbytes; b++) used[dag->leaves[b]] = 1;
-    }
     for (i = 0; i < 256; i++) slot[i] = -1;
     for (i = 0; i < num; i++) {
         const dacvox_material *m = &materials[i];
@@ -96,7 +108,8 @@ static dacvox_status select_materials(encoder *e, const dacvox_material *materia
     e->num_materials = 0;
     for (i = 0; i < 256; i++) {
         const dacvox_material *m = slot[i] >= 0 ? &materials[slot[i]] : NULL;
-        if (m && (e->o.keep_all_materials || (used[i] && m->type != DACVOX_MATERIAL_DIFFUSE)))
+        /* geometry-only DAGs mark colour 1, but their blobs never store materials of it */
+        if (m && (e->o.keep_all_materials || (used[i] && !e->dag->geometry_only && m->type != DACVOX_MATERIAL_DIFFUSE)))
             e->order[e->num_materials++] = (uint32_t)slot[i];
     }
     return DACVOX_OK;
@@ -273,9 +286,9 @@ static dacvox_status place(encoder *e, dacvox_error *err)
     uint64_t pos = DV_BLOB_HEADER_WORDS + (uint64_t)dag->inner_levels * DV_BLOB_DIR_RECORD_WORDS;
     uint32_t k;
     e->payload = pos;
-    if (e->palette) {
+    if (e->palette_words) {
         e->palette_at = pos;
-        pos += DV_BLOB_PALETTE_WORDS;
+        pos += e->palette_words;
     }
     if (e->num_materials) {
         e->materials_at = pos;
@@ -335,7 +348,7 @@ static void write_header(const encoder *e, uint32_t *w)
     w[DV_BLOB_HDR_DIR_RECORD_WORDS] = DV_BLOB_DIR_RECORD_WORDS;
     w[DV_BLOB_HDR_PAYLOAD_OFFSET] = (uint32_t)e->payload;
     w[DV_BLOB_HDR_PALETTE_OFFSET] = (uint32_t)e->palette_at;
-    w[DV_BLOB_HDR_PALETTE_WORDS] = e->palette ? DV_BLOB_PALETTE_WORDS : 0u;
+    w[DV_BLOB_HDR_PALETTE_WORDS] = e->palette_words;
     w[DV_BLOB_HDR_MATERIALS_OFFSET] = (uint32_t)e->materials_at;
     w[DV_BLOB_HDR_MATERIAL_COUNT] = e->num_materials;
     w[DV_BLOB_HDR_MATERIAL_WORDS] = DV_BLOB_MATERIAL_WORDS;
@@ -398,8 +411,7 @@ static dacvox_status write_blob(const encoder *e, uint32_t **words, dacvox_error
         return dv_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "encode", DACVOX_NO_OFFSET,
                         "out of memory for a blob of %llu words", (unsigned long long)e->total);
     write_header(e, w);
-    if (e->palette)
-        for (i = 0; i < 256; i++) w[e->palette_at + i] = pack_rgba(e->palette[i]);
+    for (i = 0; i < e->palette_words; i++) w[e->palette_at + i] = pack_rgba(e->palette[i]);
     for (i = 0; i < e->num_materials; i++)
         write_material(w + e->materials_at + (size_t)i * DV_BLOB_MATERIAL_WORDS, &e->materials[e->order[i]]);
     if ((st = write_levels(e, w, err)) != DACVOX_OK) {
@@ -420,6 +432,8 @@ dacvox_status dacvox_blob_encode(const dacvox_dag *dag, const dacvox_rgba *palet
                                  size_t *num_words, dacvox_error *err)
 {
     encoder e;
+    uint8_t used[256];
+    uint32_t highest;
     dacvox_status st;
     if (words) *words = NULL;
     if (num_words) *num_words = 0;
@@ -434,8 +448,12 @@ dacvox_status dacvox_blob_encode(const dacvox_dag *dag, const dacvox_rgba *palet
     if (e.o.leaf_masks_inline == DACVOX_BLOB_ALWAYS && !(dag->geometry_only && dag->leaf_log2 == 1))
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "encode", DACVOX_NO_OFFSET,
                         "inline leaf masks need a geometry-only DAG with 2^3 leaves");
-    if ((st = select_materials(&e, materials, num_materials, err)) != DACVOX_OK) return st;
+    highest = colours_used(dag, used);
+    if ((st = select_materials(&e, used, materials, num_materials, err)) != DACVOX_OK) return st;
     e.palette = palette || dag->geometry_only ? palette : dacvox_default_palette();
+    /* entries above the highest colour a cell holds are never read: a colour blob of 12 colours
+     * stores 13 words instead of 256 (entry 0, empty, keeps indexing direct) */
+    e.palette_words = e.palette && highest ? highest + 1u : 0u;
     st = plan_levels(&e, err);
     if (st == DACVOX_OK) st = place(&e, err);
     if (st == DACVOX_OK) st = write_blob(&e, words, err);

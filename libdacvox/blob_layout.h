@@ -33,7 +33,7 @@
 #define DV_BLOB_HDR_DIR_RECORD_WORDS 21u /* words per directory record (11 in 1.0) */
 #define DV_BLOB_HDR_PAYLOAD_OFFSET 22u   /* first word after the directory (payload CRC start) */
 #define DV_BLOB_HDR_PALETTE_OFFSET 23u   /* 0 when there is no palette */
-#define DV_BLOB_HDR_PALETTE_WORDS 24u    /* 256 or 0 */
+#define DV_BLOB_HDR_PALETTE_WORDS 24u    /* 0 (none), or 1 + the highest colour index, at most 256 */
 #define DV_BLOB_HDR_MATERIALS_OFFSET 25u /* 0 when there is no material */
 #define DV_BLOB_HDR_MATERIAL_COUNT 26u
 #define DV_BLOB_HDR_MATERIAL_WORDS 27u   /* words per material record (16 in 1.0) */

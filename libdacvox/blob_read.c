@@ -103,3 +103,17 @@ uint32_t dacvox_blob_lookup(const uint32_t *words, int32_t x, int32_t y, int32_t
     cell = (rx & leaf_mask) | ((ry & leaf_mask) << leaf_log2) | ((rz & leaf_mask) << (2u * leaf_log2));
     return dv_blob_leaf_cell(words, node, cell);
 }
+
+/* C only (the GPU reads the palette words directly, entry c at PALETTE_OFFSET + c). */
+uint32_t dacvox_blob_get_palette(const uint32_t *words, dacvox_rgba palette[256])
+{
+    uint32_t at = words[DV_BLOB_HDR_PALETTE_OFFSET], entries = words[DV_BLOB_HDR_PALETTE_WORDS], c;
+    for (c = 0u; c < 256u; c++) {
+        uint32_t v = c < entries ? words[at + c] : 0u;
+        palette[c].r = (uint8_t)(v & 0xFFu);
+        palette[c].g = (uint8_t)((v >> 8) & 0xFFu);
+        palette[c].b = (uint8_t)((v >> 16) & 0xFFu);
+        palette[c].a = (uint8_t)(v >> 24);
+    }
+    return entries;
+}

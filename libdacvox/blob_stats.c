@@ -32,6 +32,7 @@ dacvox_status dacvox_blob_get_stats(const uint32_t *words, size_t num_words, dac
     stats->leaves = w[DV_BLOB_HDR_LEAF_COUNT];
     stats->materials = w[DV_BLOB_HDR_MATERIAL_COUNT];
     stats->has_palette = w[DV_BLOB_HDR_PALETTE_WORDS] != 0;
+    stats->palette_entries = w[DV_BLOB_HDR_PALETTE_WORDS];
 
     stats->bytes_total = 4u * (uint64_t)num_words;
     stats->bytes_header = 4u * (uint64_t)w[DV_BLOB_HDR_HEADER_WORDS];

@@ -26,6 +26,7 @@ typedef struct checker {
     int known;           /* the minor version is one this library defines in full */
     uint32_t flags, leaf_log2, inner, leaf_count;
     int geometry, inline_masks;
+    uint32_t top_leaf_byte; /* highest byte of a colour leaf: the largest colour index a cell holds */
     uint64_t payload;
     uint32_t dir, rec_words;
     span spans[MAX_SPANS];
@@ -325,8 +326,13 @@ static dacvox_status check_leaves(checker *c, dacvox_error *err)
     if ((st = check_section(c, "leaves", DV_BLOB_HDR_LEAVES_OFFSET, first, words, err)) != DACVOX_OK) return st;
     for (leaf = 0; leaf < c->leaf_count; leaf++) {
         uint64_t at = (uint64_t)leaf * lb;
-        for (b = 0; b < lb && byte_at(w, first, at + b) == 0; b++) {}
-        if (b == lb) return INVALID_AT("leaves", first + at / 4, "leaf %lu is empty", (unsigned long)leaf);
+        uint32_t any = 0;
+        for (b = 0; b < lb; b++) {
+            uint32_t v = byte_at(w, first, at + b);
+            any |= v;
+            if (!c->geometry && v > c->top_leaf_byte) c->top_leaf_byte = v;
+        }
+        if (!any) return INVALID_AT("leaves", first + at / 4, "leaf %lu is empty", (unsigned long)leaf);
     }
     for (b = bytes; b < words * 4; b++)
         if (byte_at(w, first, b)) return INVALID_AT("leaves", first + b / 4, "padding after the last leaf is not zero");
@@ -339,11 +345,17 @@ static dacvox_status check_palette_materials(checker *c, dacvox_error *err)
     uint32_t po = w[DV_BLOB_HDR_PALETTE_OFFSET], pw = w[DV_BLOB_HDR_PALETTE_WORDS];
     uint32_t mo = w[DV_BLOB_HDR_MATERIALS_OFFSET], mn = w[DV_BLOB_HDR_MATERIAL_COUNT];
     uint32_t mw = w[DV_BLOB_HDR_MATERIAL_WORDS], i, j;
+    /* the largest colour index a lookup or a traced hit can return: a renderer indexes the
+     * palette with it, so the palette must reach it (a geometry-only blob may have none) */
+    uint32_t top = c->inner == 0 ? 0u : c->geometry ? 1u : c->top_leaf_byte;
     dacvox_status st;
-    if ((pw != 0 && pw != DV_BLOB_PALETTE_WORDS) || (pw == 0) != (po == 0) || (!c->geometry && pw == 0))
-        return INVALID_AT("palette", DV_BLOB_HDR_PALETTE_OFFSET, "palette of %lu words at word %lu (a palette has 256 "
-                          "words at a non-zero offset; colour blobs must have one)", (unsigned long)pw,
-                          (unsigned long)po);
+    if (pw > DV_BLOB_PALETTE_WORDS || (pw == 0) != (po == 0))
+        return INVALID_AT("palette", DV_BLOB_HDR_PALETTE_OFFSET, "palette of %lu words at word %lu (at most 256 words, "
+                          "at a non-zero offset when present)", (unsigned long)pw, (unsigned long)po);
+    if (top && pw <= top && (pw || !c->geometry))
+        return INVALID_AT("palette", DV_BLOB_HDR_PALETTE_WORDS, "palette of %lu words, but cells hold colour index %lu "
+                          "(a palette has an entry for every index the cells hold; colour blobs must have one)",
+                          (unsigned long)pw, (unsigned long)top);
     if (pw && (st = check_section(c, "palette", DV_BLOB_HDR_PALETTE_OFFSET, po, pw, err)) != DACVOX_OK) return st;
     if (c->known ? mw != DV_BLOB_MATERIAL_WORDS : mw < DV_BLOB_MATERIAL_WORDS)
         return INVALID_AT("materials", DV_BLOB_HDR_MATERIAL_WORDS, "material records of %lu words, expected %u",

@@ -30,9 +30,16 @@ static void check_file(const char *path, tu_rng *r)
             bo.geometry_only = geometry;
             bo.leaf_side = leaf;
             CHECK_STATUS(dacvox_blob_from_scene(sc, &bo, NULL, &w, &nw, &e), DACVOX_OK);
-            if (w) CHECK(w[DV_BLOB_HDR_PALETTE_WORDS] == (geometry ? 0u : 256u));
             CHECK_STATUS(dacvox_blob_decode_voxels(w, nw, NULL, &out, &nout, &e), DACVOX_OK);
             ref = tb_reference(sc->voxels, (size_t)sc->num_voxels, geometry, &nref);
+            {   /* colour: entries 0..the highest colour of the cells; geometry-only: none */
+                uint32_t top = 0;
+                for (i = 0; i < nref; i++)
+                    if (ref[i].c > top) top = ref[i].c;
+                if (w) CHECK_MSG(w[DV_BLOB_HDR_PALETTE_WORDS] == (geometry || !nref ? 0u : top + 1u),
+                                 "%s: palette of %lu words, highest colour %lu", path,
+                                 (unsigned long)w[DV_BLOB_HDR_PALETTE_WORDS], (unsigned long)top);
+            }
             CHECK_MSG(tb_same_voxels(out, (size_t)nout, ref, nref, path), "%s (%s, leaf %u): decode differs", path,
                       geometry ? "geometry" : "colour", leaf);
             tb_map_build(&m, ref, nref);

@@ -134,11 +134,111 @@ static void header_fields(const uint32_t *w, size_t n)
                 "boundary", "misaligned leaves");
     sealed_case(w, n, DV_BLOB_HDR_LEAVES_WORDS, w[DV_BLOB_HDR_LEAVES_WORDS] + 1, DACVOX_ERROR_INVALID_BLOB, "leaves",
                 "need", "leaf words");
-    sealed_case(w, n, DV_BLOB_HDR_PALETTE_OFFSET, (uint32_t)n - 100, DACVOX_ERROR_INVALID_BLOB, "palette",
+    sealed_case(w, n, DV_BLOB_HDR_PALETTE_OFFSET, (uint32_t)n - 1, DACVOX_ERROR_INVALID_BLOB, "palette",
                 "outside the payload", "palette past the end");
-    sealed_case(w, n, DV_BLOB_HDR_PALETTE_WORDS, 0, DACVOX_ERROR_INVALID_BLOB, "palette", "colour blobs", "no palette");
+    sealed_case(w, n, DV_BLOB_HDR_PALETTE_WORDS, 0, DACVOX_ERROR_INVALID_BLOB, "palette", "non-zero offset",
+                "palette offset without words");
     sealed_case(w, n, DV_BLOB_HDR_FLAGS, w[DV_BLOB_HDR_FLAGS] | DV_BLOB_FLAG_LEAF_MASKS_INLINE,
                 DACVOX_ERROR_INVALID_BLOB, "header", "inline leaf masks", "inline masks in colour");
+}
+
+/* A modified copy with two words changed, re-sealed. */
+static void sealed_case2(const uint32_t *w, size_t n, uint32_t at1, uint32_t v1, uint32_t at2, uint32_t v2,
+                         dacvox_status want, const char *where, const char *msg, const char *what)
+{
+    uint32_t *c = copy_of(w, n, 0);
+    c[at1] = v1;
+    c[at2] = v2;
+    dv_blob_seal(c, n);
+    expect(c, n, want, where, msg, what);
+    free(c);
+}
+
+static dacvox_status encode_voxels(const dacvox_voxel *v, size_t n, const dacvox_rgba *pal, int geometry,
+                                   uint32_t **w, size_t *nw)
+{
+    dacvox_build_options bo;
+    dacvox_error e;
+    dacvox_build_options_defaults(&bo);
+    bo.geometry_only = geometry;
+    return dacvox_blob_from_voxels(v, n, pal, &bo, NULL, w, nw, &e);
+}
+
+/* The palette stores entries 0..highest colour a cell holds; the validator proves that every
+ * colour a cell holds has its entry; dacvox_blob_get_palette gives the rest as zeros. */
+static void palette_rules(void)
+{
+    tu_rng r;
+    dacvox_voxel *v, *ref;
+    dacvox_rgba pal[256], back[256];
+    uint32_t *w = NULL, top = 0, i, po;
+    size_t n = 0, j, nref, bad = 0;
+    tu_rng_seed(&r, 77);
+    v = tb_random_voxels(&r, 300, -5, 20, 180);
+    ref = tb_reference(v, 300, 0, &nref); /* the last voxel of a cell wins: its colour counts */
+    for (j = 0; j < nref; j++)
+        if (ref[j].c > top) top = ref[j].c;
+    free(ref);
+    for (i = 0; i < 256; i++) {
+        pal[i].r = (uint8_t)(i + 1);
+        pal[i].g = (uint8_t)(i * 3);
+        pal[i].b = (uint8_t)(255 - i);
+        pal[i].a = (uint8_t)(i | 1);
+    }
+    CHECK_STATUS(encode_voxels(v, 300, pal, 0, &w, &n), DACVOX_OK);
+    if (w) {
+        po = w[DV_BLOB_HDR_PALETTE_OFFSET];
+        CHECK_MSG(w[DV_BLOB_HDR_PALETTE_WORDS] == top + 1, "palette of %lu words for highest colour %lu",
+                  (unsigned long)w[DV_BLOB_HDR_PALETTE_WORDS], (unsigned long)top);
+        expect(w, n, DACVOX_OK, NULL, NULL, "short palette");
+        CHECK(dacvox_blob_get_palette(w, back) == top + 1);
+        for (i = 0; i < 256; i++) {
+            int want_zero = i > top;
+            if (want_zero ? (back[i].r | back[i].g | back[i].b | back[i].a) != 0
+                          : memcmp(&back[i], &pal[i], sizeof pal[i]) != 0)
+                bad++;
+        }
+        CHECK_MSG(bad == 0, "%lu palette entries handed back wrong", (unsigned long)bad);
+        sealed_case(w, n, DV_BLOB_HDR_PALETTE_WORDS, top, DACVOX_ERROR_INVALID_BLOB, "palette", "colour index",
+                    "palette one entry short");
+        sealed_case(w, n, DV_BLOB_HDR_PALETTE_WORDS, 257, DACVOX_ERROR_INVALID_BLOB, "palette", "at most 256",
+                    "palette of 257 words");
+        sealed_case2(w, n, DV_BLOB_HDR_PALETTE_OFFSET, 0, DV_BLOB_HDR_PALETTE_WORDS, 0, DACVOX_ERROR_INVALID_BLOB,
+                     "palette", "colour blobs must have one", "colour blob without palette");
+        /* a leaf colour above the palette (a renderer would index past it) */
+        {
+            uint32_t lo = w[DV_BLOB_HDR_LEAVES_OFFSET], *c = copy_of(w, n, 0);
+            c[lo] = (c[lo] & ~0xFFu) | (top + 1u);
+            dv_blob_seal(c, n);
+            expect(c, n, DACVOX_ERROR_INVALID_BLOB, "palette", "colour index", "leaf colour past the palette");
+            free(c);
+        }
+        CHECK(po != 0);
+    }
+    dacvox_free(NULL, w);
+    /* geometry-only: every cell reads colour 1, so a given palette is entries 0 and 1, else none */
+    CHECK_STATUS(encode_voxels(v, 300, pal, 1, &w, &n), DACVOX_OK);
+    if (w) {
+        CHECK(w[DV_BLOB_HDR_PALETTE_WORDS] == 2);
+        CHECK(dacvox_blob_get_palette(w, back) == 2 && !memcmp(&back[1], &pal[1], sizeof pal[1]) && back[2].r == 0);
+        sealed_case(w, n, DV_BLOB_HDR_PALETTE_WORDS, 1, DACVOX_ERROR_INVALID_BLOB, "palette", "colour index 1",
+                    "geometry palette without entry 1");
+    }
+    dacvox_free(NULL, w);
+    CHECK_STATUS(encode_voxels(v, 300, NULL, 1, &w, &n), DACVOX_OK);
+    if (w) {
+        CHECK(w[DV_BLOB_HDR_PALETTE_WORDS] == 0 && w[DV_BLOB_HDR_PALETTE_OFFSET] == 0);
+        CHECK(dacvox_blob_get_palette(w, back) == 0 && back[1].a == 0);
+    }
+    dacvox_free(NULL, w);
+    /* an empty colour scene holds no colour: no palette */
+    CHECK_STATUS(encode_voxels(v, 0, pal, 0, &w, &n), DACVOX_OK);
+    if (w) {
+        CHECK(w[DV_BLOB_HDR_PALETTE_WORDS] == 0);
+        expect(w, n, DACVOX_OK, NULL, NULL, "empty colour blob");
+    }
+    dacvox_free(NULL, w);
+    free(v);
 }
 
 /* Materials: a colour blob with one stored material. */
@@ -440,6 +540,7 @@ int main(void)
         files(colour, nc);
     }
     materials();
+    palette_rules();
     gap_word();
     empty_rules();
     encode_arguments();

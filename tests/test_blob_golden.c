@@ -109,18 +109,20 @@ static dacvox_status encode(const golden *g, const dacvox_voxel *v, size_t n, ui
     return s;
 }
 
-static void check_extras(const golden *g, const uint32_t *w)
+/* top: the highest colour of the scene's cells (0 when empty): the palette stores 0..top. */
+static void check_extras(const golden *g, const uint32_t *w, uint32_t top)
 {
     dacvox_rgba pal[256];
     const dacvox_rgba *want = dacvox_default_palette();
     uint32_t i, po = w[DV_BLOB_HDR_PALETTE_OFFSET], mo = w[DV_BLOB_HDR_MATERIALS_OFFSET];
     palette_of(pal);
     if (g->custom_palette) want = pal;
-    if (g->geometry) {
+    if (g->geometry || top == 0) {
         CHECK(w[DV_BLOB_HDR_PALETTE_WORDS] == 0);
     } else {
-        CHECK(w[DV_BLOB_HDR_PALETTE_WORDS] == 256);
-        for (i = 0; i < 256 && po; i++)
+        CHECK_MSG(w[DV_BLOB_HDR_PALETTE_WORDS] == top + 1, "%s: palette of %lu words, highest colour %lu", g->name,
+                  (unsigned long)w[DV_BLOB_HDR_PALETTE_WORDS], (unsigned long)top);
+        for (i = 0; i <= top && po; i++)
             CHECK(w[po + i] == ((uint32_t)want[i].r | (uint32_t)want[i].g << 8 | (uint32_t)want[i].b << 16 |
                                 (uint32_t)want[i].a << 24));
     }
@@ -155,10 +157,14 @@ int main(void)
         if (write) CHECK_STATUS(dacvox_blob_write_file(path, w, nw, &e), DACVOX_OK);
         CHECK_STATUS(dacvox_blob_read_file(path, NULL, &file, &nfile, &e), DACVOX_OK);
         if (file) {
+            uint32_t top = 0;
+            size_t j;
             CHECK_STATUS(dacvox_blob_decode_voxels(file, nfile, NULL, &out, &nout, &e), DACVOX_OK);
             CHECK_MSG(tb_same_voxels(out, (size_t)nout, ref, nref, g->name), "%s: golden blob decodes to other cells",
                       g->name);
-            check_extras(g, file);
+            for (j = 0; j < nref; j++)
+                if (ref[j].c > top) top = ref[j].c;
+            check_extras(g, file, top);
             CHECK_MSG(nfile == nw && w && memcmp(file, w, nw * 4) == 0,
                       "%s: encoding the scene again gives other bytes (%lu vs %lu words): the format changed", g->name,
                       (unsigned long)nw, (unsigned long)nfile);

@@ -95,6 +95,22 @@ static void write_scene_file(const char *path)
     vb_free(&b);
 }
 
+/* The largest c of the "x y z c" lines (the blob's palette stores entries 0..c). */
+static unsigned max_colour(const char *dump)
+{
+    unsigned top = 0;
+    const char *p = dump;
+    while (*p) {
+        const char *eol = strchr(p, '\n'), *last = eol;
+        unsigned c;
+        while (last > p && last[-1] != ' ') last--;
+        c = (unsigned)strtoul(last, NULL, 10);
+        if (c > top) top = c;
+        p = eol + 1;
+    }
+    return top;
+}
+
 /* Every "x y z c" line with c replaced by 1. */
 static char *as_geometry(const char *dump)
 {
@@ -162,13 +178,14 @@ int main(void)
         }
         {   /* info: the numbers agree with the dump */
             const char *i1[] = {"info", blob, NULL}, *i2[] = {"info", "--json", blob, NULL};
-            char want[64];
+            char want[64], want_palette[64];
             snprintf(want, sizeof want, "voxels:           %d\n", count_lines(dv));
+            snprintf(want_palette, sizeof want_palette, "palette         %u\n", 4u * (max_colour(dv) + 1u));
             o = ok(i1);
             CHECK_MSG(strstr(o, want) && strstr(o, "dacvox blob 1.0, colour, 2^3 leaves") && strstr(o, "bbox_min:") &&
                           strstr(o, "bbox_max:") && strstr(o, "levels:") && strstr(o, "nodes per level:") &&
                           strstr(o, "pointer encoding:") && strstr(o, "bytes total:") && strstr(o, "masks+rank") &&
-                          strstr(o, "palette         1024") && strstr(o, "bits per voxel:"),
+                          strstr(o, want_palette) && strstr(o, "bits per voxel:"),
                       "info gave '%s'", o);
             free(o);
             snprintf(want, sizeof want, "\"voxels\": %d,", count_lines(dv));

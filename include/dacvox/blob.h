@@ -83,7 +83,8 @@ DACVOX_API void dacvox_blob_options_defaults(dacvox_blob_options *options);
 /* Encodes a DAG (2^3 or 4^3 leaves; leaf side 1 is INVALID_ARGUMENT) into a new blob.
  * palette: 256 entries (entry c = colour of index c) or NULL. A colour blob always carries a
  * palette (NULL: MagicaVoxel's default palette); a geometry-only blob carries one only when
- * given. materials: num_materials records (NULL when 0), palette indices distinct, types known.
+ * given. Only the entries up to the highest colour index the cells hold are stored (entry 1 for
+ * a geometry-only blob; dacvox_blob_get_palette returns the rest as zeros). materials: num_materials records (NULL when 0), palette indices distinct, types known.
  * Stored are those of colours the blob uses whose type is not diffuse (an index without a
  * record is plain diffuse: MagicaVoxel writes a MATL for every index, with parameters a diffuse
  * surface ignores), or all of them with keep_all_materials; their properties (strings) are
@@ -161,6 +162,7 @@ typedef struct dacvox_blob_stats {
     uint32_t leaves;                  /* records in the leaf table (0 with inline masks) */
     uint32_t materials;
     int has_palette;
+    uint32_t palette_entries;         /* entries stored: 0, or 1 + the highest colour index a cell holds */
     uint64_t nodes_total;             /* inner nodes over all levels */
     uint64_t pointers_total;
     dacvox_blob_level_stats level[DACVOX_DAG_MAX_LEVELS]; /* [0, inner_levels) filled, the rest zero */
@@ -173,6 +175,13 @@ typedef struct dacvox_blob_stats {
 /* Validates the blob, then fills *stats. */
 DACVOX_API dacvox_status dacvox_blob_get_stats(const uint32_t *words, size_t num_words, dacvox_blob_stats *stats,
                                            dacvox_error *err);
+
+/* The palette of a blob that passed dacvox_blob_validate: palette[c] = colour of index c for
+ * every stored entry, {0, 0, 0, 0} for the others. A blob stores entries 0 up to the highest
+ * colour index its cells hold (so every lookup or traced colour has its entry; a geometry-only
+ * blob stores entries 0 and 1 when given a palette, else none). Returns the entries stored,
+ * 0 when the blob has no palette (then all 256 are zero). */
+DACVOX_API uint32_t dacvox_blob_get_palette(const uint32_t *words, dacvox_rgba palette[256]);
 
 /* Limits for the reading side. */
 typedef struct dacvox_blob_read_options {
