@@ -84,7 +84,8 @@ DACVOX_API void dacvox_blob_options_defaults(dacvox_blob_options *options);
  * palette: 256 entries (entry c = colour of index c) or NULL. A colour blob always carries a
  * palette (NULL: MagicaVoxel's default palette); a geometry-only blob carries one only when
  * given. Only the entries up to the highest colour index the cells hold are stored (entry 1 for
- * a geometry-only blob; dacvox_blob_get_palette returns the rest as zeros). materials: num_materials records (NULL when 0), palette indices distinct, types known.
+ * a geometry-only blob; dacvox_blob_get_palette returns the rest as zeros).
+ * materials: num_materials records (NULL when 0), palette indices distinct, types known.
  * Stored are those of colours the blob uses whose type is not diffuse (an index without a
  * record is plain diffuse: MagicaVoxel writes a MATL for every index, with parameters a diffuse
  * surface ignores), or all of them with keep_all_materials; their properties (strings) are
