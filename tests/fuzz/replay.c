@@ -1,6 +1,7 @@
-/* Replays every file of the fuzz corpus directory through LLVMFuzzerTestOneInput, so the
- * seeds and every regression input found by the fuzzer run in CTest (under the sanitizers
- * when DACVOX_SANITIZE is on) without libFuzzer. Usage: replay_vox_read DIR */
+/* Replays every file of a fuzz corpus directory through LLVMFuzzerTestOneInput, so the
+ * seeds and every regression input found by a fuzzer run in CTest (under the sanitizers
+ * when DACVOX_SANITIZE is on) without libFuzzer. Linked once per target as replay_<target>.
+ * Usage: replay_<target> DIR */
 #if !defined(_WIN32) && !defined(_POSIX_C_SOURCE)
 #  define _POSIX_C_SOURCE 200809L
 #endif
@@ -61,6 +62,6 @@ int main(int argc, char **argv)
         count++;
     }
     closedir(d);
-    printf("replay_vox_read: %d inputs\n", count);
+    printf("%s: %d inputs\n", argv[0], count);
     return count > 0 ? 0 : 1;
 }

@@ -1,0 +1,98 @@
+/* libFuzzer target for untrusted blob words: the input bytes (little-endian words; a trailing
+ * partial word is dropped) go through dacvox_blob_validate. A blob that validates must then be
+ * safe to use: stats, decoding (under a voxel limit), lookups at cells taken from the input and
+ * around the box, and first-hit/any-hit rays and lookups through the traversal. Lookups through
+ * the traversal must equal dacvox_blob_lookup, and in a blob that decodes (its header's count
+ * and box are its cells') every ray hit must be a cell of that colour. Any disagreement aborts. */
+#include "dacvox/dacvox.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static uint32_t word_at(const uint8_t *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+/* A few cells: the box corners and centre, and cells named by the input's first words. */
+static void probe(const dacvox_traversal *tr, const uint32_t *w, size_t n, const dacvox_blob_stats *st,
+                  int consistent)
+{
+    int32_t cells[3 * 12];
+    uint8_t values[12];
+    size_t k, count = 0;
+    const int32_t *lo = st->bbox_min, *hi = st->bbox_max;
+    for (k = 0; k < 3; k++) {
+        cells[3 * count + k] = lo[k];
+        cells[3 * (count + 1) + k] = hi[k];
+        cells[3 * (count + 2) + k] = (int32_t)(((int64_t)lo[k] + hi[k]) / 2);
+        cells[3 * (count + 3) + k] = hi[k] == INT32_MAX ? hi[k] : hi[k] + 1;
+    }
+    count = 4;
+    for (k = 0; k + 3 <= n && count < 12; k += 3, count++) {
+        cells[3 * count] = (int32_t)(lo[0] + (int32_t)(w[k] % 64u) - 8);
+        cells[3 * count + 1] = (int32_t)(lo[1] + (int32_t)(w[k + 1] % 64u) - 8);
+        cells[3 * count + 2] = (int32_t)(lo[2] + (int32_t)(w[k + 2] % 64u) - 8);
+    }
+    if (dacvox_trace_lookups(tr, cells, count, values, NULL, NULL) != DACVOX_OK) abort();
+    for (k = 0; k < count; k++)
+        if (values[k] != dacvox_blob_lookup(w, cells[3 * k], cells[3 * k + 1], cells[3 * k + 2])) abort();
+    /* rays from outside the box towards cells, along axes and diagonals */
+    for (k = 0; k < count; k++) {
+        float target[3], origin[3], dir[3];
+        dacvox_hit hit;
+        size_t a;
+        for (a = 0; a < 3; a++) {
+            target[a] = (float)cells[3 * k + a] + 0.5f;
+            origin[a] = (float)lo[a] - 3.0f - (float)((k + a) % 3);
+            dir[a] = target[a] - origin[a];
+        }
+        if (k & 1) dir[k % 3] = 0.0f;
+        if (dacvox_trace_first_hit(tr, origin, dir, INFINITY, &hit)) {
+            /* Lookups answer 0 outside the header's box, rays walk the DAG: they agree only
+             * when the header's box is the cells' (which decoding checks). */
+            if (!hit.color) abort();
+            if (consistent && hit.color != dacvox_blob_lookup(w, hit.cell[0], hit.cell[1], hit.cell[2])) abort();
+            if (!dacvox_trace_any_hit(tr, origin, dir, INFINITY)) abort();
+        }
+    }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    size_t n = size / 4, i;
+    uint32_t *w = (uint32_t *)malloc(n ? n * 4 : 4);
+    dacvox_blob_stats st;
+    dacvox_blob_read_options ro;
+    dacvox_traversal tr;
+    dacvox_voxel *vox = NULL;
+    uint64_t count = 0;
+    int consistent = 0;
+    if (!w) return 0;
+    for (i = 0; i < n; i++) w[i] = word_at(data + 4 * i);
+    if (dacvox_blob_validate(w, n, NULL) != DACVOX_OK) {
+        free(w);
+        return 0;
+    }
+    if (dacvox_blob_get_stats(w, n, &st, NULL) != DACVOX_OK) abort();
+    if (dacvox_traversal_init(&tr, w, n, NULL) != DACVOX_OK) abort();
+    dacvox_blob_read_options_defaults(&ro);
+    ro.max_voxels = (uint64_t)1 << 20;
+    if (dacvox_blob_decode_voxels(w, n, &ro, &vox, &count, NULL) == DACVOX_OK) {
+        uint64_t j;
+        /* every decoded cell looks up as its colour (a bounded sample) */
+        for (j = 0; j < count && j < 256; j++)
+            if (dacvox_blob_lookup(w, vox[j].x, vox[j].y, vox[j].z) != vox[j].c) abort();
+        if (count != st.voxels) abort();
+        consistent = 1;
+    }
+    dacvox_free(NULL, vox);
+    probe(&tr, w, n, &st, consistent);
+    free(w);
+    return 0;
+}
