@@ -513,10 +513,11 @@ DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 
 /* ==================================== rays ==================================== */
 /* The rules (glsl/README.md): a ray o + t * d in world cells is first made relative to the
  * root cube's corner, ol = o - origin. Plane P of an axis (a local integer) is crossed at
- * T(P) = (P - ol) * (1 / d), every operation in binary32. Events are ordered by (T, axis), so
- * at an edge or corner the x crossing comes first, then y, then z: the ray visits exactly the
- * cells an Amanatides-Woo walk with that tie rule visits. Axes are mirrored so that every
- * direction is >= 0; negation is exact, so the mirrored times are the same floats. */
+ * T(P) = (P - ol) * (1 / d), every operation in binary32. Events are ordered by (T, axis, P),
+ * so at an edge or corner the x crossing comes first, then y, then z: the ray visits exactly the
+ * cells an Amanatides-Woo walk with that tie rule visits. A crossing at T = +inf never happens.
+ * Axes are mirrored so that every direction is >= 0; negation is exact, so the mirrored times
+ * are the same floats. */
 
 #define DVT_FLT_MAX 3.40282347e38f
 #define DVT_FLT_MIN 1.17549435e-38f
@@ -567,18 +568,22 @@ DVT_FN float dvt_time(dvt_axis a, dvt_uint plane)
     return t;
 }
 
-/* Event (t1, a1) comes before (t2, a2). */
-DVT_FN dvt_uint dvt_before(float t1, dvt_int a1, float t2, dvt_int a2)
+/* Event (t1, a1, p1) - plane p1 of axis a1 crossed at t1 - comes before (t2, a2, p2). The plane
+ * only matters when a far origin or an extreme direction makes neighbouring planes of one axis
+ * share a float t: they are still crossed in order. */
+DVT_FN dvt_uint dvt_before(float t1, dvt_int a1, dvt_uint p1, float t2, dvt_int a2, dvt_uint p2)
 {
-    return (t1 < t2 || (t1 == t2 && a1 < a2)) ? 1u : 0u;
+    if (t1 != t2) return t1 < t2 ? 1u : 0u;
+    if (a1 != a2) return a1 < a2 ? 1u : 0u;
+    return p1 < p2 ? 1u : 0u;
 }
 
-/* 1 when the ray has crossed mirrored plane P of `axis` by event (kt, ka): planes at or
+/* 1 when the ray has crossed mirrored plane P of `axis` by event (kt, ka, kp): planes at or
  * behind the origin's cell are crossed from the start. */
-DVT_FN dvt_uint dvt_crossed(dvt_axis a, dvt_uint plane, dvt_int axis, float kt, dvt_int ka)
+DVT_FN dvt_uint dvt_crossed(dvt_axis a, dvt_uint plane, dvt_int axis, float kt, dvt_int ka, dvt_uint kp)
 {
     if (DVT_I(plane) <= a.m0) return 1u;
-    return dvt_before(dvt_time(a, plane), axis, kt, ka);
+    return dvt_before(dvt_time(a, plane), axis, plane, kt, ka, kp);
 }
 
 DVT_FN dvt_hit dvt_no_hit(void)
@@ -600,7 +605,7 @@ DVT_FN dvt_hit dvt_no_hit(void)
  * occlusion_only, only r.hit and r.t are filled (no colour read).
  *
  * State: the current child (lower corner p in mirrored cells, side 2^h) of the node at depth
- * L - 1 - h, and the event (kt, ka) at which the ray enters it. An occupied child is entered
+ * L - 1 - h, and the event (kt, ka, kp) at which the ray enters it. An occupied child is entered
  * (its first grandchild chosen by comparing the mid-plane crossings with the event); an empty
  * one is left through the plane crossed first, popping while that plane is also the parent's
  * far plane. Positions are integers, so no epsilon and no restart from the root; the stack
@@ -611,8 +616,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_scene s = dvt_read_scene(DVT_BUF_ONLY_ARG);
     dvt_axis ax, ay, az;
     dvt_uint side, mm, h, half_side, lm;
-    float kt, bt, t;
+    float kt, bt, t, t_lim;
     dvt_int ka, ba;
+    dvt_uint kp, bp;
     dvt_uvec3 p;
     dvt_node n;
     dvt_leaf f;
@@ -621,6 +627,8 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_uint stack_b[DVT_MAX_INNER];
 
     if (s.inner == 0u) return r;
+    /* crossings at t = +inf (still axes, overflow) never happen; a NaN t_max is no limit */
+    t_lim = t_max < DVT_FLT_MAX ? t_max : DVT_FLT_MAX;
     if (dvt_finite(o.x) == 0u || dvt_finite(o.y) == 0u || dvt_finite(o.z) == 0u || dvt_finite(d.x) == 0u ||
         dvt_finite(d.y) == 0u || dvt_finite(d.z) == 0u)
         return r;
@@ -630,29 +638,31 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     az = dvt_axis_setup(o.z, d.z, s.org.z, s.bmin.z, s.bmax.z, side);
     /* past the box on an axis the ray moves away from (or along) */
     if (DVT_I(ax.hi) <= ax.m0 || DVT_I(ay.hi) <= ay.m0 || DVT_I(az.hi) <= az.m0) return r;
-    /* entry event: the last near box plane crossed; (0, -1) when the origin is inside */
+    /* entry event: the last near box plane crossed; (0, -1, 0) when the origin is inside */
     kt = 0.0f;
     ka = -1;
+    kp = 0u;
     if (DVT_I(ax.lo) > ax.m0) {
         t = dvt_time(ax, ax.lo);
-        if (dvt_before(kt, ka, t, 0) != 0u) { kt = t; ka = 0; }
+        if (dvt_before(kt, ka, kp, t, 0, ax.lo) != 0u) { kt = t; ka = 0; kp = ax.lo; }
     }
     if (DVT_I(ay.lo) > ay.m0) {
         t = dvt_time(ay, ay.lo);
-        if (dvt_before(kt, ka, t, 1) != 0u) { kt = t; ka = 1; }
+        if (dvt_before(kt, ka, kp, t, 1, ay.lo) != 0u) { kt = t; ka = 1; kp = ay.lo; }
     }
     if (DVT_I(az.lo) > az.m0) {
         t = dvt_time(az, az.lo);
-        if (dvt_before(kt, ka, t, 2) != 0u) { kt = t; ka = 2; }
+        if (dvt_before(kt, ka, kp, t, 2, az.lo) != 0u) { kt = t; ka = 2; kp = az.lo; }
     }
     /* exit event: the first far box plane crossed (ties: lowest axis) */
     bt = dvt_time(ax, ax.hi);
     ba = 0;
+    bp = ax.hi;
     t = dvt_time(ay, ay.hi);
-    if (t < bt) { bt = t; ba = 1; }
+    if (t < bt) { bt = t; ba = 1; bp = ay.hi; }
     t = dvt_time(az, az.hi);
-    if (t < bt) { bt = t; ba = 2; }
-    if (dvt_before(kt, ka, bt, ba) == 0u || kt > t_max) return r;
+    if (t < bt) { bt = t; ba = 2; bp = az.hi; }
+    if (dvt_before(kt, ka, kp, bt, ba, bp) == 0u || kt > t_lim) return r;
 
     mm = ax.neg | (ay.neg << 1) | (az.neg << 2);
     lm = (1u << s.leaf_log2) - 1u;
@@ -666,9 +676,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     f.c1 = 0u;
     h = s.levels - 1u;
     half_side = 1u << h;
-    p.x = dvt_crossed(ax, half_side, 0, kt, ka) != 0u ? half_side : 0u;
-    p.y = dvt_crossed(ay, half_side, 1, kt, ka) != 0u ? half_side : 0u;
-    p.z = dvt_crossed(az, half_side, 2, kt, ka) != 0u ? half_side : 0u;
+    p.x = dvt_crossed(ax, half_side, 0, kt, ka, kp) != 0u ? half_side : 0u;
+    p.y = dvt_crossed(ay, half_side, 1, kt, ka, kp) != 0u ? half_side : 0u;
+    p.z = dvt_crossed(az, half_side, 2, kt, ka, kp) != 0u ? half_side : 0u;
     for (;;) {
         dvt_uint dp = s.levels - 1u - h; /* depth of the current child's parent */
         dvt_uint co = (((p.x >> h) & 1u) | (((p.y >> h) & 1u) << 1) | (((p.z >> h) & 1u) << 2)) ^ mm;
@@ -719,24 +729,26 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             }
             h = h - 1u;
             half_side = 1u << h;
-            if (dvt_crossed(ax, p.x + half_side, 0, kt, ka) != 0u) p.x = p.x + half_side;
-            if (dvt_crossed(ay, p.y + half_side, 1, kt, ka) != 0u) p.y = p.y + half_side;
-            if (dvt_crossed(az, p.z + half_side, 2, kt, ka) != 0u) p.z = p.z + half_side;
+            if (dvt_crossed(ax, p.x + half_side, 0, kt, ka, kp) != 0u) p.x = p.x + half_side;
+            if (dvt_crossed(ay, p.y + half_side, 1, kt, ka, kp) != 0u) p.y = p.y + half_side;
+            if (dvt_crossed(az, p.z + half_side, 2, kt, ka, kp) != 0u) p.z = p.z + half_side;
             continue;
         }
         /* empty: leave through the far plane crossed first (ties: lowest axis) */
         {
             dvt_uint size = 1u << h;
-            dvt_uint pa;
+            dvt_uint pa = p.x;
             float xt = dvt_time(ax, p.x + size);
             dvt_int xa = 0;
             t = dvt_time(ay, p.y + size);
-            if (t < xt) { xt = t; xa = 1; }
+            if (t < xt) { xt = t; xa = 1; pa = p.y; }
             t = dvt_time(az, p.z + size);
-            if (t < xt) { xt = t; xa = 2; }
-            if (xt > t_max || dvt_before(xt, xa, bt, ba) == 0u) return r;
+            if (t < xt) { xt = t; xa = 2; pa = p.z; }
+            if (xt > t_lim || dvt_before(xt, xa, pa + size, bt, ba, bp) == 0u) return r;
+            kt = xt;
+            ka = xa;
+            kp = pa + size;
             /* up while that plane is also the parent's far plane */
-            pa = xa == 0 ? p.x : (xa == 1 ? p.y : p.z);
             while (((pa >> h) & 1u) != 0u) {
                 h = h + 1u;
                 if (h >= s.levels) return r;
@@ -748,8 +760,6 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             if (xa == 0) p.x = p.x + size;
             else if (xa == 1) p.y = p.y + size;
             else p.z = p.z + size;
-            kt = xt;
-            ka = xa;
         }
     }
     return r;

@@ -133,7 +133,7 @@ static inline int tt_dda(const tt_grid *g, const int32_t root[3], const tt_ray *
                 axis = a;
             }
         }
-        if (axis < 0 || best > r->t_max) return 0;
+        if (axis < 0 || best > r->t_max || !(best <= FLT_MAX)) return 0; /* t = +inf is never reached */
         cell[axis] += step[axis];
         t = best;
         entered = axis;

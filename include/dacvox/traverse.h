@@ -23,6 +23,8 @@
  *     step in binary32. Crossings at equal t (the ray passes through an edge or a corner) are
  *     taken in the order x, then y, then z: the ray visits exactly the cells of an
  *     Amanatides-Woo walk that steps x before y before z on ties.
+ *     (When a far origin or an extreme direction gives neighbouring planes of one axis the same
+ *     float t, they are still crossed in order; a crossing at t = +inf never happens.)
  *   - A direction component of zero or subnormal size never crosses a plane of its axis.
  *     Rays with a NaN or infinite component miss. t_max: only hits with t <= t_max count
  *     (INFINITY: no limit; a NaN t_max is no limit either).
