@@ -198,7 +198,8 @@ static void check_scene(const cells *s, const dacvox_camera *cam, int shadows, i
     if (shadows) {
         CHECK_MSG(st.shadow_rays == shadow_rays, "shadow rays %llu vs %llu", (unsigned long long)st.shadow_rays,
                   (unsigned long long)shadow_rays);
-        CHECK_MSG((int)shadowed >= min_shadowed, "%llu shadowed pixels of %llu shadow rays", (unsigned long long)shadowed,
+        CHECK_MSG((int)shadowed >= min_shadowed, "%llu shadowed pixels of %llu shadow rays",
+                  (unsigned long long)shadowed,
                   (unsigned long long)shadow_rays);
     } else {
         CHECK(st.shadow_rays == 0);

@@ -7,6 +7,11 @@ target_compile_options(dacvox_cli PRIVATE ${DACVOX_WARNINGS})
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 target_link_libraries(dacvox_cli PUBLIC PNG::PNG Threads::Threads)
+# render --gpu and bench --gpu, where tools/gpu was built (it is added before this directory).
+if(TARGET dacvox_gpu)
+  target_link_libraries(dacvox_cli PUBLIC dacvox_gpu)
+  target_compile_definitions(dacvox_cli PUBLIC DACVOX_CLI_GPU)
+endif()
 
 if(DACVOX_BUILD_CLI)
   add_executable(dacvox_tool main.c)

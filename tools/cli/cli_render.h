@@ -19,8 +19,9 @@ dacvox_status cli_png_write(const char *path, const uint8_t *rgba, uint32_t widt
 /* The traversable structures of one input, with the same voxels. */
 typedef struct cli_scene {
     char name[96];          /* the input's file name or generator spec */
-    uint32_t *words;        /* our blob (validated), free with dacvox_free(NULL, .) */
+    uint32_t *words;        /* our blob, free with dacvox_free(NULL, .) */
     size_t num_words;
+    dacvox_traversal traversal; /* over words (validated) */
     int have_svdag32;
     dv_svdag32 svdag32;     /* Kampe SVDAG32 of the same cells (geometry only) */
     int32_t bbox_min[3];    /* inclusive bounding box of the voxels ((0,0,0) when empty) */
@@ -72,11 +73,19 @@ dacvox_status cli_gpu_open(cli_gpu **gpu, dacvox_error *err);
 const char *cli_gpu_renderer(const cli_gpu *gpu);
 /* Uploads the scene's blob (CLI_OURS) or its SVDAG32 and selects the matching shader. */
 dacvox_status cli_gpu_upload(cli_gpu *gpu, const cli_scene *s, cli_structure which, dacvox_error *err);
+/* Seconds a frame took: the GL_TIME_ELAPSED query around the dispatch (0 where the driver's
+ * timer does not see the work, as llvmpipe's), and the wall clock from the dispatch call until
+ * its output can be read (launch and synchronisation included). */
+typedef struct cli_gpu_times {
+    double timer;
+    double wall;
+} cli_gpu_times;
+
 /* Renders one frame with the shading of dacvox_render_rect, 8 x 8 pixels per work group.
- * *seconds (may be NULL) receives the GPU time of the dispatch alone (a timer query, the
- * buffer readback not included); rgba (may be NULL) the image; stats (may be NULL) the rays. */
+ * times (may be NULL) receives its timings (the image readback not included); rgba (may be
+ * NULL) the image; stats (may be NULL) the rays (read back from the pixels' flags). */
 dacvox_status cli_gpu_frame(cli_gpu *gpu, const dacvox_camera *cam, const dacvox_render_options *opt,
-                            double *seconds, uint8_t *rgba, dacvox_render_stats *stats, dacvox_error *err);
+                            cli_gpu_times *times, uint8_t *rgba, dacvox_render_stats *stats, dacvox_error *err);
 void cli_gpu_close(cli_gpu *gpu); /* NULL is a no-op */
 #endif
 

@@ -1,0 +1,506 @@
+/* bench: traversal speed along the thesis's three automated camera paths (360 degree orbit,
+ * approach from far to near, seeded random jumps), primary rays and primary + shadow rays, for
+ * our blob and the SVDAG32 baseline of the same cells, on CPU threads and on the GPU. */
+#include "cli_render.h"
+
+#include "util.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef enum bench_path { PATH_ORBIT = 0, PATH_APPROACH = 1, PATH_RANDOM = 2, PATH_COUNT = 3 } bench_path;
+static const char *const path_names[PATH_COUNT] = {"orbit", "approach", "random"};
+
+#define BENCH_ELEVATION 20.0
+#define BENCH_APPROACH_FAR 4.0  /* distance scales: 1 = bounding sphere over half the view */
+#define BENCH_APPROACH_NEAR 0.5
+#define BENCH_MAX_THREAD_COUNTS 8
+#define BENCH_MAX_SCENES 64
+
+typedef struct bench_args {
+    uint32_t width, height;
+    long long frames, warmup;
+    int paths[PATH_COUNT];
+    int variants[2];        /* [0] primary, [1] shadow */
+    unsigned threads[BENCH_MAX_THREAD_COUNTS];
+    int thread_counts;
+    int gpu, baseline;
+    unsigned long long seed;
+    double distance;        /* scale of every path's camera distance (1: bounding sphere over half the view) */
+    const char *csv, *json;
+    cli_scene_request req;
+    const char *scenes[BENCH_MAX_SCENES];
+    int scene_count;
+} bench_args;
+
+typedef struct bench_row {
+    char scene[96];
+    cli_structure which;
+    char device[16];        /* "cpu1", "cpu2", "gpu" */
+    bench_path path;
+    int shadows;
+    uint32_t width, height;
+    long long frames;
+    uint64_t rays, primary, hits;
+    double seconds;         /* timed seconds: CPU wall clock, GPU timer query (else wall clock) */
+    double gpu_wall;        /* GPU rows: wall-clock seconds, launch and synchronisation included */
+    int gpu_timer;          /* GPU rows: 1 when seconds come from the timer query */
+    double ratio;           /* Mrays/s over SVDAG32's on the same scene, device, path and variant; 0 if none */
+} bench_row;
+
+/* A small seeded generator of its own, so paths are the same on every platform. */
+static uint64_t rng_next(uint64_t *s)
+{
+    uint64_t x = *s;
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    *s = x;
+    return x * 0x2545F4914F6CDD1DULL;
+}
+
+static double rng_unit(uint64_t *s) { return (double)(rng_next(s) >> 11) * (1.0 / 9007199254740992.0); }
+
+/* Camera of frame i of n along a path around the scene's box. */
+static dacvox_status path_camera(bench_path path, long long i, long long n, unsigned long long seed, double dist,
+                                 const cli_scene *s, uint32_t w, uint32_t h, dacvox_camera *cam, dacvox_error *e)
+{
+    double u = n > 1 ? (double)i / (double)(n - 1) : 0.0;
+    memset(cam, 0, sizeof *cam);
+    cam->fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
+    cam->width = w;
+    cam->height = h;
+    if (path == PATH_ORBIT)
+        return dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, 360.0 * (double)i / (double)(n > 0 ? n : 1),
+                                   BENCH_ELEVATION, dist, e);
+    if (path == PATH_APPROACH)
+        return dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, 30.0, BENCH_ELEVATION,
+                                   dist * BENCH_APPROACH_FAR * pow(BENCH_APPROACH_NEAR / BENCH_APPROACH_FAR, u), e);
+    {
+        /* Frame i's jump depends on (seed, i) only. */
+        uint64_t st = (uint64_t)seed * 0x9E3779B97F4A7C15ULL + (uint64_t)i * 0xD1B54A32D192ED03ULL + 1;
+        double az, el, scale;
+        dacvox_status r;
+        int k;
+        (void)rng_next(&st);
+        az = 360.0 * rng_unit(&st);
+        el = -30.0 + 100.0 * rng_unit(&st);
+        scale = 0.5 + 1.5 * rng_unit(&st);
+        r = dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, az, el, dist * scale, e);
+        if (r != DACVOX_OK) return r;
+        for (k = 0; k < 3; k++)
+            cam->target[k] = (double)s->bbox_min[k] +
+                             rng_unit(&st) * ((double)s->bbox_max[k] - (double)s->bbox_min[k] + 1.0);
+        return DACVOX_OK;
+    }
+}
+
+static int parse_list(const char *v, const char *const *names, int count, int *on)
+{
+    char buf[128], *p, *tok;
+    int i;
+    if (!v || strlen(v) >= sizeof buf) return 0;
+    strcpy(buf, v);
+    for (i = 0; i < count; i++) on[i] = 0;
+    for (p = buf; (tok = p) != NULL; p = p ? p + 1 : NULL) {
+        int found = 0;
+        p = strchr(p, ',');
+        if (p) *p = '\0';
+        for (i = 0; i < count; i++)
+            if (!strcmp(tok, names[i])) on[i] = found = 1;
+        if (!found) return 0;
+    }
+    return 1;
+}
+
+static int parse_threads(const char *v, bench_args *a)
+{
+    char buf[128], *p, *tok;
+    if (!v || strlen(v) >= sizeof buf) return 0;
+    strcpy(buf, v);
+    a->thread_counts = 0;
+    if (!strcmp(buf, "none")) return 1;
+    for (p = buf; (tok = p) != NULL; p = p ? p + 1 : NULL) {
+        long long n;
+        p = strchr(p, ',');
+        if (p) *p = '\0';
+        if (a->thread_counts >= BENCH_MAX_THREAD_COUNTS || !cli_parse_i64(tok, 1, 1024, &n)) return 0;
+        a->threads[a->thread_counts++] = (unsigned)n;
+    }
+    return 1;
+}
+
+static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
+{
+    static const char *const variant_names[2] = {"primary", "shadow"};
+    int i;
+    memset(a, 0, sizeof *a);
+    a->width = 1920;
+    a->height = 1080;
+    a->frames = 36;
+    a->warmup = 2;
+    a->paths[0] = a->paths[1] = a->paths[2] = 1;
+    a->variants[0] = a->variants[1] = 1;
+    a->threads[0] = 1;
+    a->threads[1] = 2;
+    a->thread_counts = 2;
+    a->baseline = 1;
+    a->seed = 1;
+    a->distance = 1.0;
+    for (i = 1; i < argc; i++) {
+        const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(s, "--size")) {
+            if (!cli_parse_size(v, &a->width, &a->height)) return cli_fail(ctx, "bench: --size needs WxH");
+            i++;
+        } else if (!strcmp(s, "--frames")) {
+            if (!cli_parse_i64(v, 1, 1000000, &a->frames)) return cli_fail(ctx, "bench: --frames needs 1..1000000");
+            i++;
+        } else if (!strcmp(s, "--warmup")) {
+            if (!cli_parse_i64(v, 0, 1000, &a->warmup)) return cli_fail(ctx, "bench: --warmup needs 0..1000");
+            i++;
+        } else if (!strcmp(s, "--paths")) {
+            if (!parse_list(v, path_names, PATH_COUNT, a->paths))
+                return cli_fail(ctx, "bench: --paths takes a list of orbit,approach,random");
+            i++;
+        } else if (!strcmp(s, "--rays")) {
+            if (!parse_list(v, variant_names, 2, a->variants))
+                return cli_fail(ctx, "bench: --rays takes a list of primary,shadow");
+            i++;
+        } else if (!strcmp(s, "--cpu")) {
+            if (!parse_threads(v, a)) return cli_fail(ctx, "bench: --cpu takes thread counts (e.g. 1,2) or 'none'");
+            i++;
+        } else if (!strcmp(s, "--distance")) {
+            if (!cli_parse_double(v, &a->distance) || !(a->distance >= 0.05 && a->distance <= 1000.0))
+                return cli_fail(ctx, "bench: --distance needs a scale in [0.05, 1000]");
+            i++;
+        } else if (!strcmp(s, "--seed")) {
+            if (!cli_parse_u64(v, &a->seed)) return cli_fail(ctx, "bench: --seed needs an integer");
+            i++;
+        } else if (!strcmp(s, "--csv") || !strcmp(s, "--json")) {
+            if (!v) return cli_fail(ctx, "bench: %s needs a file name", s);
+            if (s[2] == 'c') a->csv = v;
+            else a->json = v;
+            i++;
+        } else if (!strcmp(s, "--gpu")) a->gpu = 1;
+        else if (!strcmp(s, "--no-baseline")) a->baseline = 0;
+        else if (!strcmp(s, "--geometry-only")) a->req.geometry_only = 1;
+        else if (!strcmp(s, "--include-hidden")) a->req.include_hidden = 1;
+        else if (s[0] == '-' && s[1]) return cli_fail(ctx, "bench: unknown option '%s'", s);
+        else if (a->scene_count == BENCH_MAX_SCENES)
+            return cli_fail(ctx, "bench: more than %d scenes", BENCH_MAX_SCENES);
+        else a->scenes[a->scene_count++] = s;
+    }
+    if (!a->scene_count) return cli_fail(ctx, "bench: no scene given (FILE.vox, FILE.dacvox or gen:KIND:N)");
+    if (!a->thread_counts && !a->gpu) return cli_fail(ctx, "bench: nothing to run (--cpu none and no --gpu)");
+#if !defined(DACVOX_CLI_GPU)
+    if (a->gpu) return cli_fail(ctx, "bench: --gpu: this dacvox was built without GPU support");
+#endif
+    a->req.want_svdag32 = a->baseline;
+    return 0;
+}
+
+/* A growable text buffer for the CSV and JSON outputs. */
+typedef struct text {
+    char *p;
+    size_t len, cap;
+    int oom;
+} text;
+
+static void text_printf(text *t, const char *fmt, ...)
+{
+    va_list ap;
+    int n;
+    if (t->oom) return;
+    for (;;) {
+        size_t room = t->cap - t->len;
+        va_start(ap, fmt);
+        n = vsnprintf(t->p ? t->p + t->len : NULL, t->p ? room : 0, fmt, ap);
+        va_end(ap);
+        if (n < 0) {
+            t->oom = 1;
+            return;
+        }
+        if (t->p && (size_t)n < room) {
+            t->len += (size_t)n;
+            return;
+        }
+        {
+            size_t cap = t->cap ? t->cap * 2 : 4096;
+            char *q;
+            while (cap < t->len + (size_t)n + 1) cap *= 2;
+            q = (char *)realloc(t->p, cap);
+            if (!q) {
+                t->oom = 1;
+                return;
+            }
+            t->p = q;
+            t->cap = cap;
+        }
+    }
+}
+
+static double row_mrays(const bench_row *r) { return r->seconds > 0 ? (double)r->rays / r->seconds * 1e-6 : 0.0; }
+static double row_ms(const bench_row *r) { return r->frames ? r->seconds * 1e3 / (double)r->frames : 0.0; }
+static double row_hit(const bench_row *r) { return r->primary ? 100.0 * (double)r->hits / (double)r->primary : 0.0; }
+static const char *row_clock(const bench_row *r)
+{
+    return strcmp(r->device, "gpu") ? "wall" : r->gpu_timer ? "gltimer" : "glwall";
+}
+
+static void print_table(cli_ctx *ctx, const bench_row *rows, size_t n)
+{
+    size_t i;
+    fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7s %9s %10s %6s %8s %s\n", "scene", "struct", "device", "path",
+            "rays", "size", "frames", "ms/frame", "Mrays/s", "hit%", "ours/sv", "clock");
+    for (i = 0; i < n; i++) {
+        const bench_row *r = &rows[i];
+        char size[32], ratio[16];
+        snprintf(size, sizeof size, "%ux%u", r->width, r->height);
+        if (r->ratio > 0) snprintf(ratio, sizeof ratio, "%.2f", r->ratio);
+        else strcpy(ratio, "-");
+        fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7lld %9.3f %10.1f %6.1f %8s %s\n", r->scene,
+                cli_structure_name(r->which), r->device, path_names[r->path], r->shadows ? "shadow" : "primary", size,
+                r->frames, row_ms(r), row_mrays(r), row_hit(r), ratio, row_clock(r));
+    }
+}
+
+static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *rows, size_t n)
+{
+    size_t i;
+    dacvox_error e;
+    if (a->csv) {
+        text t = {NULL, 0, 0, 0};
+        text_printf(&t, "scene,structure,device,path,rays,width,height,frames,traced_rays,primary_rays,hits,"
+                        "seconds,ms_per_frame,mrays_per_s,hit_percent,ratio_ours_svdag32,clock,"
+                        "gpu_wall_ms_per_frame\n");
+        for (i = 0; i < n; i++) {
+            const bench_row *r = &rows[i];
+            text_printf(&t, "%s,%s,%s,%s,%s,%u,%u,%lld,%llu,%llu,%llu,%.6f,%.4f,%.3f,%.2f,%.4f,%s,%.4f\n", r->scene,
+                        cli_structure_name(r->which), r->device, path_names[r->path],
+                        r->shadows ? "shadow" : "primary", r->width, r->height, r->frames,
+                        (unsigned long long)r->rays, (unsigned long long)r->primary, (unsigned long long)r->hits,
+                        r->seconds, row_ms(r), row_mrays(r), row_hit(r), r->ratio, row_clock(r),
+                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0);
+        }
+        if (t.oom || dv_write_file_atomic(a->csv, t.p, t.len, &e) != DACVOX_OK) {
+            free(t.p);
+            return t.oom ? cli_fail(ctx, "bench: out of memory") : cli_fail_status(ctx, a->csv, e.status, &e);
+        }
+        free(t.p);
+    }
+    if (a->json) {
+        text t = {NULL, 0, 0, 0};
+        text_printf(&t, "{\"dacvox\": \"%s\", \"width\": %u, \"height\": %u, \"frames\": %lld, \"warmup\": %lld, "
+                        "\"seed\": %llu, \"distance\": %g, \"rows\": [",
+                    dacvox_version_string(), a->width, a->height, a->frames, a->warmup, a->seed, a->distance);
+        for (i = 0; i < n; i++) {
+            const bench_row *r = &rows[i];
+            text_printf(&t, "%s\n  {\"scene\": \"%s\", \"structure\": \"%s\", \"device\": \"%s\", \"path\": \"%s\", "
+                            "\"rays\": \"%s\", \"traced_rays\": %llu, \"primary_rays\": %llu, \"hits\": %llu, "
+                            "\"seconds\": %.6f, \"ms_per_frame\": %.4f, \"mrays_per_s\": %.3f, \"hit_percent\": %.2f, "
+                            "\"ratio_ours_svdag32\": %.4f, \"clock\": \"%s\", \"gpu_wall_ms_per_frame\": %.4f}",
+                        i ? "," : "", r->scene, cli_structure_name(r->which), r->device, path_names[r->path],
+                        r->shadows ? "shadow" : "primary", (unsigned long long)r->rays,
+                        (unsigned long long)r->primary, (unsigned long long)r->hits, r->seconds, row_ms(r),
+                        row_mrays(r), row_hit(r), r->ratio, row_clock(r),
+                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0);
+        }
+        text_printf(&t, "\n]}\n");
+        if (t.oom || dv_write_file_atomic(a->json, t.p, t.len, &e) != DACVOX_OK) {
+            free(t.p);
+            return t.oom ? cli_fail(ctx, "bench: out of memory") : cli_fail_status(ctx, a->json, e.status, &e);
+        }
+        free(t.p);
+    }
+    return 0;
+}
+
+/* Ratios ours / SVDAG32 between rows of the same scene, device, path and variant. */
+static void fill_ratios(bench_row *rows, size_t n)
+{
+    size_t i, j;
+    for (i = 0; i < n; i++) {
+        if (rows[i].which != CLI_OURS) continue;
+        for (j = 0; j < n; j++)
+            if (rows[j].which == CLI_SVDAG32 && !strcmp(rows[j].scene, rows[i].scene) &&
+                !strcmp(rows[j].device, rows[i].device) && rows[j].path == rows[i].path &&
+                rows[j].shadows == rows[i].shadows && row_mrays(&rows[j]) > 0)
+                rows[i].ratio = row_mrays(&rows[i]) / row_mrays(&rows[j]);
+    }
+}
+
+/* One run of a path on the CPU: warm-up frames untimed, then frames timed one by one. */
+static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const dacvox_tracer *tr,
+                   unsigned threads, bench_row *row, uint8_t *rgba)
+{
+    dacvox_render_options opt;
+    long long f;
+    dacvox_error e;
+    dacvox_render_options_defaults(&opt);
+    opt.shadows = row->shadows;
+    for (f = -a->warmup; f < a->frames; f++) {
+        dacvox_camera cam;
+        dacvox_render_stats st;
+        double t0;
+        dacvox_status r = path_camera(row->path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width,
+                                      a->height, &cam, &e);
+        if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
+        t0 = cli_now();
+        r = cli_render_cpu(tr, &cam, &opt, threads, rgba, &st, &e);
+        if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: render", r, &e);
+        if (f < 0) continue;
+        row->seconds += cli_now() - t0;
+        row->rays += st.primary_rays + st.shadow_rays;
+        row->primary += st.primary_rays;
+        row->hits += st.hits;
+    }
+    return 0;
+}
+
+#if defined(DACVOX_CLI_GPU)
+static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_row *row)
+{
+    dacvox_render_options opt;
+    long long f;
+    dacvox_error e;
+    dacvox_render_options_defaults(&opt);
+    opt.shadows = row->shadows;
+    for (f = -a->warmup; f < a->frames; f++) {
+        dacvox_camera cam;
+        dacvox_render_stats st;
+        cli_gpu_times tm;
+        dacvox_status r = path_camera(row->path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width,
+                                      a->height, &cam, &e);
+        if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
+        r = cli_gpu_frame(gpu, &cam, &opt, &tm, NULL, &st, &e);
+        if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: GPU frame", r, &e);
+        if (f < 0) continue;
+        /* The timer query when the driver's timer sees the work (llvmpipe's reports nanoseconds for
+         * a dispatch it runs later), else the wall clock; decided on the first timed frame. */
+        if (f == 0) row->gpu_timer = tm.timer >= 1e-6 && tm.timer >= 0.02 * tm.wall;
+        row->seconds += row->gpu_timer ? tm.timer : tm.wall;
+        row->gpu_wall += tm.wall;
+        row->rays += st.primary_rays + st.shadow_rays;
+        row->primary += st.primary_rays;
+        row->hits += st.hits;
+    }
+    return 0;
+}
+#endif
+
+static bench_row *push_row(bench_row **rows, size_t *n, size_t *cap)
+{
+    if (*n == *cap) {
+        size_t c = *cap ? *cap * 2 : 64;
+        bench_row *p = (bench_row *)realloc(*rows, c * sizeof *p);
+        if (!p) return NULL;
+        *rows = p;
+        *cap = c;
+    }
+    memset(&(*rows)[*n], 0, sizeof **rows);
+    return &(*rows)[(*n)++];
+}
+
+/* Every device, path and variant for one structure of one scene. */
+static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_structure which,
+                           void *gpu, uint8_t *rgba, bench_row **rows, size_t *n, size_t *cap)
+{
+    dacvox_tracer tr;
+    int t, p, v;
+    if (cli_scene_tracer(ctx, s, which, &tr)) return 1;
+    for (t = 0; t <= a->thread_counts; t++) {
+        char device[16];
+        if (t == a->thread_counts) {
+            if (!gpu) break;
+            strcpy(device, "gpu");
+        } else {
+            snprintf(device, sizeof device, "cpu%u", a->threads[t]);
+        }
+        for (p = 0; p < PATH_COUNT; p++)
+            for (v = 0; v < 2; v++) {
+                bench_row *r;
+                int rc;
+                if (!a->paths[p] || !a->variants[v]) continue;
+                r = push_row(rows, n, cap);
+                if (!r) return cli_fail(ctx, "bench: out of memory");
+                snprintf(r->scene, sizeof r->scene, "%s", s->name);
+                r->which = which;
+                strcpy(r->device, device);
+                r->path = (bench_path)p;
+                r->shadows = v;
+                r->width = a->width;
+                r->height = a->height;
+                r->frames = a->frames;
+#if defined(DACVOX_CLI_GPU)
+                if (t == a->thread_counts) rc = run_gpu(ctx, a, s, (cli_gpu *)gpu, r);
+                else
+#endif
+                    rc = run_cpu(ctx, a, s, &tr, a->threads[t], r, rgba);
+                if (rc) return 1;
+                fprintf(ctx->err, "bench: %s %s %s %s %s: %.1f Mrays/s\n", s->name, cli_structure_name(which), device,
+                        path_names[p], v ? "shadow" : "primary", row_mrays(r));
+            }
+    }
+    return 0;
+}
+
+int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
+{
+    bench_args a;
+    bench_row *rows = NULL;
+    size_t n = 0, cap = 0;
+    uint8_t *rgba = NULL;
+    int i, rc = 1;
+#if defined(DACVOX_CLI_GPU)
+    cli_gpu *gpu = NULL;
+#endif
+    if (parse_args(ctx, argc, argv, &a)) return 1;
+    rgba = (uint8_t *)malloc((size_t)a.width * a.height * 4);
+    if (!rgba) return cli_fail(ctx, "bench: out of memory for a %ux%u image", a.width, a.height);
+#if defined(DACVOX_CLI_GPU)
+    if (a.gpu) {
+        dacvox_error e;
+        dacvox_status st = cli_gpu_open(&gpu, &e);
+        if (st != DACVOX_OK) {
+            free(rgba);
+            return cli_fail_status(ctx, "bench: GPU", st, &e);
+        }
+        fprintf(ctx->err, "bench: GPU: %s\n", cli_gpu_renderer(gpu));
+    }
+#endif
+    for (i = 0; i < a.scene_count; i++) {
+        cli_scene s;
+        int w, failed = 0;
+        if (cli_scene_load(ctx, a.scenes[i], &a.req, &s)) goto done;
+        for (w = 0; w < (a.baseline ? 2 : 1) && !failed; w++) {
+            void *g = NULL;
+#if defined(DACVOX_CLI_GPU)
+            if (gpu) {
+                dacvox_error e;
+                dacvox_status st = cli_gpu_upload(gpu, &s, (cli_structure)w, &e);
+                if (st != DACVOX_OK) {
+                    cli_fail_status(ctx, "bench: GPU upload", st, &e);
+                    failed = 1;
+                    break;
+                }
+                g = gpu;
+            }
+#endif
+            failed = bench_structure(ctx, &a, &s, (cli_structure)w, g, rgba, &rows, &n, &cap);
+        }
+        cli_scene_free(&s);
+        if (failed) goto done;
+    }
+    fill_ratios(rows, n);
+    print_table(ctx, rows, n);
+    rc = write_outputs(ctx, &a, rows, n);
+done:
+#if defined(DACVOX_CLI_GPU)
+    cli_gpu_close(gpu);
+#endif
+    free(rows);
+    free(rgba);
+    return rc;
+}

@@ -1,0 +1,312 @@
+/* render --gpu and bench --gpu: the traversal include inside a render compute shader (8 x 8
+ * pixels per work group, one pixel per invocation) through tools/gpu's headless GL context. The
+ * shader makes the rays and shades exactly as dacvox_render_rect (the same float operations,
+ * marked precise so that no multiply-add is fused), so the two images differ only where the
+ * traversals do. */
+#include "cli_render.h"
+
+#include "util.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#if defined(DACVOX_CLI_GPU)
+
+#include "dacvox_gpu.h"
+
+#define CLI_GPU_GROUP 8u
+
+/* Pixels come back as r | g << 8 | b << 16 | flags << 24. */
+#define CLI_GPU_FLAG_HIT 1u
+#define CLI_GPU_FLAG_SHADOW_RAY 2u
+
+static const char *const SHADER_HEAD =
+    "#version 430\n"
+    "layout(local_size_x = 8, local_size_y = 8) in;\n"
+    "layout(std430, binding = 0) readonly buffer Scene { uint words[]; } scene;\n"
+    "layout(std430, binding = 1) writeonly buffer Image { uint pixels[]; };\n"
+    "layout(std430, binding = 2) readonly buffer Palette { uint palette[]; };\n"
+    "uniform vec3 u_origin;\n"
+    "uniform vec3 u_dir00;\n"
+    "uniform vec3 u_du;\n"
+    "uniform vec3 u_dv;\n"
+    "uniform uint u_width;\n"
+    "uniform uint u_height;\n"
+    "uniform vec3 u_light;      /* unit length, towards the light */\n"
+    "uniform float u_ambient;\n"
+    "uniform uint u_background; /* r | g << 8 | b << 16 */\n"
+    "uniform uint u_shadows;\n"
+    "#define DACVOX_BUFFER scene.words\n";
+
+static const char *const SHADER_MAIN =
+    "\n"
+    "uint scale_channel(uint c, float k)\n"
+    "{\n"
+    "    precise float v = float(c) * k + 0.5;\n"
+    "    return uint(clamp(v, 0.0, 255.0));\n"
+    "}\n"
+    "\n"
+    "void main()\n"
+    "{\n"
+    "#ifdef DACVOX_SHARED_LEVELS\n"
+    "    dacvox_load_levels(); /* a barrier: before any invocation returns */\n"
+    "#endif\n"
+    "    uvec2 p = gl_GlobalInvocationID.xy;\n"
+    "    if (p.x >= u_width || p.y >= u_height) return;\n"
+    "    precise vec3 d0 = u_dir00 + float(p.x) * u_du;\n"
+    "    precise vec3 dir = d0 + float(p.y) * u_dv;\n"
+    "    float inf = uintBitsToFloat(0x7F800000u);\n"
+    "    dacvox_hit h = dacvox_first_hit(u_origin, dir, inf);\n"
+    "    uint rgb = u_background, flags = 0u;\n"
+    "    if (h.hit != 0u) {\n"
+    "        precise float k = 1.0;\n"
+    "        flags = 1u;\n"
+    "        if (h.normal != ivec3(0)) {\n"
+    "            float lambert = float(h.normal.x) * u_light.x + float(h.normal.y) * u_light.y +\n"
+    "                            float(h.normal.z) * u_light.z;\n"
+    "            if (lambert <= 0.0) lambert = 0.0;\n"
+    "            else if (u_shadows != 0u) {\n"
+    "                /* 1/64 outside the entered face, as dacvox_render_rect */\n"
+    "                precise vec3 q = u_origin + h.t * dir;\n"
+    "                vec3 lo = vec3(h.cell), hi = lo + 1.0;\n"
+    "                for (int i = 0; i < 3; i++) {\n"
+    "                    if (h.normal[i] > 0) q[i] = hi[i] + 0.015625;\n"
+    "                    else if (h.normal[i] < 0) q[i] = lo[i] - 0.015625;\n"
+    "                    else if (q[i] < lo[i]) q[i] = lo[i];\n"
+    "                    else if (q[i] > hi[i]) q[i] = hi[i];\n"
+    "                }\n"
+    "                flags |= 2u;\n"
+    "                if (dacvox_any_hit(q, u_light, inf)) lambert = 0.0;\n"
+    "            }\n"
+    "            k = u_ambient + (1.0 - u_ambient) * lambert;\n"
+    "        }\n"
+    "        uint c = palette[h.color & 255u];\n"
+    "        rgb = scale_channel(c & 255u, k) | (scale_channel((c >> 8) & 255u, k) << 8) |\n"
+    "              (scale_channel((c >> 16) & 255u, k) << 16);\n"
+    "    }\n"
+    "    pixels[p.y * u_width + p.x] = rgb | (flags << 24);\n"
+    "}\n";
+
+struct cli_gpu {
+    dacvox_gpu *gpu;
+    dacvox_gpu_program *program[2]; /* per cli_structure, compiled on first use */
+    dacvox_gpu_buffer *scene, *image, *palette;
+    cli_structure which;
+    uint32_t *pixels;               /* readback, width * height words */
+    size_t pixel_words;
+    char describe[320];
+};
+
+static dacvox_status gpu_fail(dacvox_error *err, dacvox_status st, const char *msg)
+{
+    if (err) {
+        err->status = st;
+        strcpy(err->where, "gpu");
+        err->offset = DACVOX_NO_OFFSET;
+        strncpy(err->message, msg, sizeof err->message - 1);
+        err->message[sizeof err->message - 1] = '\0';
+    }
+    return st;
+}
+
+dacvox_status cli_gpu_open(cli_gpu **out, dacvox_error *err)
+{
+    cli_gpu *g = (cli_gpu *)calloc(1, sizeof *g);
+    dacvox_status st;
+    *out = NULL;
+    if (!g) return gpu_fail(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
+    st = dacvox_gpu_create(NULL, &g->gpu, err);
+    if (st != DACVOX_OK) {
+        free(g);
+        return st;
+    }
+    snprintf(g->describe, sizeof g->describe, "%s", dacvox_gpu_describe(g->gpu));
+    *out = g;
+    return DACVOX_OK;
+}
+
+const char *cli_gpu_renderer(const cli_gpu *gpu) { return gpu->describe; }
+
+/* Blob programs keep the level descriptors in shared memory unless DACVOX_GPU_GLOBAL_LEVELS is
+ * set (to compare the two on a card). */
+static dacvox_status program_for(cli_gpu *g, cli_structure which, dacvox_error *err)
+{
+    const char *defines = which == CLI_SVDAG32 ? "#define DACVOX_SVDAG32 1\n"
+                          : getenv("DACVOX_GPU_GLOBAL_LEVELS") ? ""
+                                                                : "#define DACVOX_SHARED_LEVELS 1\n";
+    const char *sources[4];
+    if (g->program[which]) return DACVOX_OK;
+    sources[0] = SHADER_HEAD;
+    sources[1] = defines;
+    sources[2] = dacvox_gpu_glsl_source();
+    sources[3] = SHADER_MAIN;
+    return dacvox_gpu_program_create(g->gpu, sources, 4, &g->program[which], NULL, 0, err);
+}
+
+dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which, dacvox_error *err)
+{
+    dacvox_tracer tr;
+    uint32_t pal[256];
+    const uint32_t *words;
+    size_t n, i;
+    dacvox_status st = program_for(g, which, err);
+    if (st != DACVOX_OK) return st;
+    if (which == CLI_SVDAG32) {
+        if (!s->have_svdag32) return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no SVDAG32 baseline was built");
+        words = s->svdag32.words;
+        n = s->svdag32.word_count;
+        dacvox_tracer_blob(&tr, NULL);
+    } else {
+        words = s->words;
+        n = s->num_words;
+        dacvox_tracer_blob(&tr, &s->traversal);
+    }
+    for (i = 0; i < 256; i++)
+        pal[i] = (uint32_t)tr.palette[i].r | (uint32_t)tr.palette[i].g << 8 | (uint32_t)tr.palette[i].b << 16;
+    dacvox_gpu_buffer_destroy(g->scene);
+    dacvox_gpu_buffer_destroy(g->palette);
+    g->scene = g->palette = NULL;
+    st = dacvox_gpu_buffer_create(g->gpu, words, n * 4, &g->scene, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_buffer_create(g->gpu, pal, sizeof pal, &g->palette, err);
+    g->which = which;
+    return st;
+}
+
+static dacvox_status set_uniforms(cli_gpu *g, const dacvox_ray_frame *f, const dacvox_render_options *opt,
+                                  dacvox_error *err)
+{
+    dacvox_gpu_program *p = g->program[g->which];
+    float light[3], len;
+    int i;
+    dacvox_status st;
+    len = sqrtf(opt->light_dir[0] * opt->light_dir[0] + opt->light_dir[1] * opt->light_dir[1] +
+                opt->light_dir[2] * opt->light_dir[2]);
+    if (!(len > 1e-6f) || !(opt->ambient >= 0.0f && opt->ambient <= 1.0f))
+        return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "bad light direction or ambient");
+    for (i = 0; i < 3; i++) light[i] = opt->light_dir[i] / len;
+    st = dacvox_gpu_set_floats(p, "u_origin", f->origin, 3, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_floats(p, "u_dir00", f->dir00, 3, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_floats(p, "u_du", f->du, 3, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_floats(p, "u_dv", f->dv, 3, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_uint(p, "u_width", f->width, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_uint(p, "u_height", f->height, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_floats(p, "u_light", light, 3, err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_floats(p, "u_ambient", &opt->ambient, 1, err);
+    if (st == DACVOX_OK)
+        st = dacvox_gpu_set_uint(p, "u_background",
+                                 (uint32_t)opt->background.r | (uint32_t)opt->background.g << 8 |
+                                     (uint32_t)opt->background.b << 16,
+                                 err);
+    if (st == DACVOX_OK) st = dacvox_gpu_set_uint(p, "u_shadows", opt->shadows ? 1u : 0u, err);
+    return st;
+}
+
+dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_render_options *opt,
+                            cli_gpu_times *times, uint8_t *rgba, dacvox_render_stats *stats, dacvox_error *err)
+{
+    double t0 = 0.0;
+    uint32_t sync;
+    dacvox_render_options defaults;
+    dacvox_ray_frame f;
+    dacvox_gpu_buffer *bind[3];
+    size_t words, i;
+    dacvox_status st = dacvox_camera_frame(cam, &f, err);
+    if (st != DACVOX_OK) return st;
+    if (!g->scene) return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no scene uploaded");
+    if (!opt) {
+        dacvox_render_options_defaults(&defaults);
+        opt = &defaults;
+    }
+    words = (size_t)f.width * f.height;
+    if (words != g->pixel_words) {
+        uint32_t *p = (uint32_t *)malloc(words * 4);
+        if (!p) return gpu_fail(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
+        free(g->pixels);
+        g->pixels = p;
+        g->pixel_words = words;
+        dacvox_gpu_buffer_destroy(g->image);
+        g->image = NULL;
+        st = dacvox_gpu_buffer_create(g->gpu, NULL, words * 4, &g->image, err);
+        if (st != DACVOX_OK) {
+            g->pixel_words = 0;
+            return st;
+        }
+    }
+    st = set_uniforms(g, &f, opt, err);
+    if (st != DACVOX_OK) return st;
+    bind[0] = g->scene;
+    bind[1] = g->image;
+    bind[2] = g->palette;
+    if (times) t0 = cli_now();
+    st = dacvox_gpu_dispatch(g->program[g->which], bind, 3, (f.width + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP,
+                             (f.height + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP, 1, times ? &times->timer : NULL, err);
+    if (st != DACVOX_OK) return st;
+    if (times) {
+        /* Reading one word waits for the dispatch: the wall clock then covers all its work. */
+        st = dacvox_gpu_buffer_read(g->image, 0, &sync, sizeof sync, err);
+        if (st != DACVOX_OK) return st;
+        times->wall = cli_now() - t0;
+    }
+    if (!rgba && !stats) return DACVOX_OK;
+    st = dacvox_gpu_buffer_read(g->image, 0, g->pixels, words * 4, err);
+    if (st != DACVOX_OK) return st;
+    if (stats) {
+        memset(stats, 0, sizeof *stats);
+        stats->primary_rays = words;
+    }
+    for (i = 0; i < words; i++) {
+        uint32_t v = g->pixels[i], flags = v >> 24;
+        if (stats) {
+            stats->hits += flags & CLI_GPU_FLAG_HIT;
+            stats->shadow_rays += (flags & CLI_GPU_FLAG_SHADOW_RAY) >> 1;
+        }
+        if (rgba) {
+            rgba[4 * i] = (uint8_t)v;
+            rgba[4 * i + 1] = (uint8_t)(v >> 8);
+            rgba[4 * i + 2] = (uint8_t)(v >> 16);
+            rgba[4 * i + 3] = 255;
+        }
+    }
+    return DACVOX_OK;
+}
+
+void cli_gpu_close(cli_gpu *g)
+{
+    if (!g) return;
+    dacvox_gpu_buffer_destroy(g->scene);
+    dacvox_gpu_buffer_destroy(g->image);
+    dacvox_gpu_buffer_destroy(g->palette);
+    dacvox_gpu_program_destroy(g->program[0]);
+    dacvox_gpu_program_destroy(g->program[1]);
+    dacvox_gpu_destroy(g->gpu);
+    free(g->pixels);
+    free(g);
+}
+
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const dacvox_camera *cam,
+                             const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err)
+{
+    cli_gpu *g = NULL;
+    dacvox_status st = cli_gpu_open(&g, err);
+    if (st == DACVOX_OK) st = cli_gpu_upload(g, s, which, err);
+    if (st == DACVOX_OK) st = cli_gpu_frame(g, cam, opt, NULL, rgba, NULL, err);
+    cli_gpu_close(g);
+    return st;
+}
+
+#else
+
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const dacvox_camera *cam,
+                             const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err)
+{
+    (void)s;
+    (void)which;
+    (void)cam;
+    (void)opt;
+    (void)rgba;
+    return dv_error(err, DACVOX_ERROR_UNSUPPORTED, "gpu", DACVOX_NO_OFFSET,
+                    "this dacvox was built without GPU support (tools/gpu needs GL and EGL or OSMesa headers)");
+}
+
+#endif

@@ -1,0 +1,201 @@
+/* Inputs of trace, render and bench: a .dacvox blob, a .vox converted in memory, or a generated
+ * scene built from bricks; plus the SVDAG32 baseline of the same cells, and tracers over both. */
+#include "cli_render.h"
+
+#include "blob_layout.h"
+#include "traverse.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Brick side for generated scenes: small enough that empty and full bricks are cheap to
+ * classify, large enough that their count stays low at 2048^3. */
+#define CLI_BRICK_SIDE 32u
+
+static void scene_name(cli_scene *s, const char *spec)
+{
+    const char *base = strrchr(spec, '/');
+    base = (base && strncmp(spec, "gen:", 4) != 0) ? base + 1 : spec;
+    snprintf(s->name, sizeof s->name, "%s", base);
+}
+
+/* Header fields of a validated blob. */
+static void blob_box(cli_scene *s)
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        s->bbox_min[i] = (int32_t)s->words[DV_BLOB_HDR_BBOX_MIN + i];
+        s->bbox_max[i] = (int32_t)s->words[DV_BLOB_HDR_BBOX_MAX + i];
+    }
+    s->voxels = (uint64_t)s->words[DV_BLOB_HDR_VOXELS_LO] | ((uint64_t)s->words[DV_BLOB_HDR_VOXELS_HI] << 32);
+}
+
+static void baseline_build_options(dacvox_build_options *o)
+{
+    dacvox_build_options_defaults(o);
+    o->geometry_only = 1;
+    o->leaf_side = 4;
+}
+
+static int svdag_from_dag(cli_ctx *ctx, const char *spec, dacvox_dag *dag, cli_scene *out)
+{
+    dacvox_error e;
+    dacvox_status st = dv_svdag32_build(dag, NULL, &out->svdag32, &e);
+    dacvox_dag_destroy(dag);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    out->have_svdag32 = 1;
+    return 0;
+}
+
+static int svdag_from_voxels(cli_ctx *ctx, const char *spec, const dacvox_voxel *v, size_t n, cli_scene *out)
+{
+    dacvox_build_options o;
+    dacvox_dag *dag = NULL;
+    dacvox_error e;
+    dacvox_status st;
+    baseline_build_options(&o);
+    st = dacvox_dag_build_voxels(v, n, &o, &dag, &e);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    return svdag_from_dag(ctx, spec, dag, out);
+}
+
+static int load_gen(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
+{
+    dacvox_generator g;
+    dacvox_build_options o;
+    dacvox_rgba palette[256];
+    int32_t lo[3], hi[3];
+    dacvox_dag *dag = NULL;
+    dacvox_error e;
+    dacvox_status st;
+    if (!cli_gen_spec_parse(spec, &g))
+        return cli_fail(ctx, "%s: bad generator spec (gen:KIND[:N[:SEED]]: menger, terrain, sphere, shell, color)",
+                        spec);
+    st = dacvox_generator_bounds(&g, lo, hi, &e);
+    if (st == DACVOX_OK) st = dacvox_generator_palette(&g, palette, &e);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    dacvox_build_options_defaults(&o);
+    o.geometry_only = req->geometry_only;
+    st = dacvox_dag_build_bricks(lo, hi, CLI_BRICK_SIDE, dacvox_generate_brick, &g, &o, &dag, &e);
+    if (st == DACVOX_OK) {
+        st = dacvox_blob_encode(dag, req->geometry_only ? NULL : palette, NULL, 0, NULL, &out->words,
+                                &out->num_words, &e);
+        dacvox_dag_destroy(dag);
+        dag = NULL;
+    }
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    blob_box(out);
+    if (!req->want_svdag32) return 0;
+    baseline_build_options(&o);
+    st = dacvox_dag_build_bricks(lo, hi, CLI_BRICK_SIDE, dacvox_generate_brick, &g, &o, &dag, &e);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    return svdag_from_dag(ctx, spec, dag, out);
+}
+
+static int load_blob(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
+{
+    dacvox_error e;
+    dacvox_voxel *v = NULL;
+    uint64_t n = 0;
+    dacvox_status st = dacvox_blob_read_file(spec, NULL, &out->words, &out->num_words, &e);
+    int rc;
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    blob_box(out);
+    if (!req->want_svdag32) return 0;
+    st = dacvox_blob_decode_voxels(out->words, out->num_words, NULL, &v, &n, &e);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    rc = svdag_from_voxels(ctx, spec, v, (size_t)n, out);
+    dacvox_free(NULL, v);
+    return rc;
+}
+
+static int load_vox(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
+{
+    dacvox_vox_options vo;
+    dacvox_build_options o;
+    dacvox_scene *sc = NULL;
+    dacvox_error e;
+    dacvox_status st;
+    int rc = 0;
+    dacvox_vox_options_defaults(&vo);
+    vo.include_hidden = req->include_hidden;
+    st = dacvox_vox_read_file(spec, &vo, &sc, &e);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    dacvox_build_options_defaults(&o);
+    o.geometry_only = req->geometry_only;
+    st = dacvox_blob_from_scene(sc, &o, NULL, &out->words, &out->num_words, &e);
+    if (st != DACVOX_OK) rc = cli_fail_status(ctx, spec, st, &e);
+    else {
+        blob_box(out);
+        if (req->want_svdag32) rc = svdag_from_voxels(ctx, spec, sc->voxels, (size_t)sc->num_voxels, out);
+    }
+    dacvox_scene_destroy(sc);
+    return rc;
+}
+
+/* 1 when the file starts with the blob's magic. */
+static int looks_like_blob(const char *path)
+{
+    unsigned char b[4];
+    FILE *f = fopen(path, "rb");
+    int yes;
+    if (!f) return 0;
+    yes = fread(b, 1, 4, f) == 4 && ((uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 |
+                                     (uint32_t)b[3] << 24) == DV_BLOB_MAGIC0;
+    fclose(f);
+    return yes;
+}
+
+int cli_scene_load(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
+{
+    int rc;
+    memset(out, 0, sizeof *out);
+    scene_name(out, spec);
+    if (!strncmp(spec, "gen:", 4)) rc = load_gen(ctx, spec, req, out);
+    else if (looks_like_blob(spec) || cli_has_suffix(spec, ".dacvox")) rc = load_blob(ctx, spec, req, out);
+    else rc = load_vox(ctx, spec, req, out);
+    if (!rc) {
+        dacvox_error e;
+        dacvox_status st = dacvox_traversal_init(&out->traversal, out->words, out->num_words, &e);
+        if (st != DACVOX_OK) rc = cli_fail_status(ctx, spec, st, &e);
+    }
+    if (rc) cli_scene_free(out);
+    return rc;
+}
+
+void cli_scene_free(cli_scene *s)
+{
+    if (!s) return;
+    dacvox_free(NULL, s->words);
+    s->words = NULL;
+    if (s->have_svdag32) dv_svdag32_free(&s->svdag32);
+    s->have_svdag32 = 0;
+}
+
+const char *cli_structure_name(cli_structure which) { return which == CLI_SVDAG32 ? "svdag32" : "ours"; }
+
+static void svdag32_first_hits(const void *scene, const dacvox_ray *rays, size_t count, dacvox_hit *hits)
+{
+    dv_svdag32_trace_first_hits((const dv_svdag32 *)scene, rays, count, hits, NULL);
+}
+
+static void svdag32_any_hits(const void *scene, const dacvox_ray *rays, size_t count, uint8_t *occluded)
+{
+    dv_svdag32_trace_any_hits((const dv_svdag32 *)scene, rays, count, occluded, NULL);
+}
+
+int cli_scene_tracer(cli_ctx *ctx, const cli_scene *s, cli_structure which, dacvox_tracer *out)
+{
+    if (which == CLI_OURS) {
+        dacvox_tracer_blob(out, &s->traversal);
+        return 0;
+    }
+    if (!s->have_svdag32) return cli_fail(ctx, "%s: no SVDAG32 baseline was built", s->name);
+    /* Same grey as a geometry-only blob: a tracer over no traversal has no palette. */
+    dacvox_tracer_blob(out, NULL);
+    out->first_hits = svdag32_first_hits;
+    out->any_hits = svdag32_any_hits;
+    out->scene = &s->svdag32;
+    return 0;
+}
