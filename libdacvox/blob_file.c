@@ -5,7 +5,8 @@
 #include <string.h>
 
 #define DEFAULT_MAX_FILE_BYTES ((uint64_t)4 << 30)
-#define DEFAULT_MAX_VOXELS ((uint64_t)1 << 28)
+/* 16 bytes a decoded voxel: at most 512 MiB for a blob of any size, however small */
+#define DEFAULT_MAX_VOXELS ((uint64_t)1 << 25)
 
 void dacvox_blob_read_options_defaults(dacvox_blob_read_options *options)
 {

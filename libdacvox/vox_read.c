@@ -13,7 +13,7 @@ void dacvox_vox_options_defaults(dacvox_vox_options *options)
     options->frame = DACVOX_FRAME_STATIC;
     options->flatten = 1;
     options->max_file_bytes = (uint64_t)1 << 30;
-    options->max_voxels = (uint64_t)1 << 28;
+    options->max_voxels = (uint64_t)1 << 25; /* placed voxels: at most 1 GiB while sorting */
     options->max_model_side = 2048;
     options->max_nodes = (uint32_t)1 << 20;
     options->max_depth = 4096;

@@ -83,7 +83,7 @@ static void test_arguments(void)
     vb_finish(&b);
     dacvox_vox_options_defaults(&o);
     CHECK(o.struct_size == sizeof o && o.frame == DACVOX_FRAME_STATIC && o.flatten && !o.include_hidden);
-    CHECK(o.max_file_bytes == (uint64_t)1 << 30 && o.max_voxels == (uint64_t)1 << 28 && o.max_model_side == 2048);
+    CHECK(o.max_file_bytes == (uint64_t)1 << 30 && o.max_voxels == (uint64_t)1 << 25 && o.max_model_side == 2048);
     CHECK(o.max_nodes == (uint32_t)1 << 20 && o.max_depth == 4096 && o.allocator == NULL);
     o.struct_size = sizeof o - 1;
     CHECK_STATUS(dacvox_vox_read_memory(b.p, b.len, &o, &s, &e), DACVOX_ERROR_INVALID_ARGUMENT);

@@ -31,18 +31,28 @@ if [ ! -f "$BUILD/build.ninja" ]; then
 fi
 ninja -C "$BUILD" -j 2 $(printf 'fuzz_%s ' "${SELECTED[@]}") >/dev/null
 
-run_one() {  # run_one TARGET: fuzz, then print one summary line
+run_one() {  # run_one TARGET: fuzz for the whole time (restarting after a finding), then one summary line
   local t="$1" work="$BUILD/work/$1" found="$BUILD/findings/$1" log="$BUILD/logs/$1.log"
   mkdir -p "$work" "$found" "$(dirname "$log")"
+  : >"$log"
   local before; before=$(find "$found" -type f | wc -l)
-  # The scratch corpus grows across runs; the committed seeds are read, never written.
-  nice -n "${FUZZ_NICE:-19}" "$BUILD/tests/fuzz/fuzz_$t" "$work" "$ROOT/tests/fuzz/corpus/$(corpus_dir "$t")" \
-    -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=2048 -timeout=25 -print_final_stats=1 \
-    -artifact_prefix="$found/" ${FUZZ_ARGS:-} >"$log" 2>&1 || true
-  local execs; execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  local start=$SECONDS execs=0 left="$SECONDS_PER_TARGET"
+  while [ "$left" -gt 0 ]; do
+    local n; n=$(find "$found" -type f | wc -l)
+    # The scratch corpus grows across runs; the committed seeds are read, never written.
+    nice -n "${FUZZ_NICE:-19}" "$BUILD/tests/fuzz/fuzz_$t" "$work" "$ROOT/tests/fuzz/corpus/$(corpus_dir "$t")" \
+      -max_total_time="$left" -rss_limit_mb=2048 -timeout=25 -print_final_stats=1 \
+      -artifact_prefix="$found/" ${FUZZ_ARGS:-} >>"$log" 2>&1 || true
+    local e; e=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+    execs=$((execs + ${e:-0}))
+    echo "stat::number_of_executed_units: 0" >>"$log"  # so a run that dies early adds nothing twice
+    # libFuzzer stops at a finding: go on with what is left of the time
+    [ "$(find "$found" -type f | wc -l)" -gt "$n" ] || break
+    left=$((SECONDS_PER_TARGET - (SECONDS - start)))
+  done
   local after; after=$(find "$found" -type f | wc -l)
   printf '%-9s %6ss  executions %-10s corpus %-5s new findings %s (total %s in %s)\n' "$t" "$SECONDS_PER_TARGET" \
-    "${execs:-?}" "$(find "$work" -type f | wc -l)" "$((after - before))" "$after" "$found"
+    "$execs" "$(find "$work" -type f | wc -l)" "$((after - before))" "$after" "$found"
 }
 
 JOBS="${FUZZ_JOBS:-1}"

@@ -189,7 +189,7 @@ typedef struct dacvox_blob_read_options {
     size_t struct_size;                /* sizeof(dacvox_blob_read_options) */
     const dacvox_allocator *allocator; /* NULL: malloc/free; outputs are made with it */
     uint64_t max_file_bytes;           /* dacvox_blob_read_file, default 4 GiB */
-    uint64_t max_voxels;               /* dacvox_blob_decode_voxels, default 1 << 28 */
+    uint64_t max_voxels;               /* dacvox_blob_decode_voxels, default 1 << 25 (512 MiB out) */
 } dacvox_blob_read_options;
 
 DACVOX_API void dacvox_blob_read_options_defaults(dacvox_blob_read_options *options);

@@ -54,8 +54,10 @@ typedef struct dacvox_vox_options {
     /* Resource limits: exceeding one gives DACVOX_ERROR_LIMIT. 0 is invalid (there is no
      * "unlimited"); defaults in dacvox_vox_options_defaults. */
     uint64_t max_file_bytes;            /* input size, default 1 GiB */
-    /* default 1<<28; applies both to the XYZI voxels of all models together and to the
-     * voxels placed by all flattened instances together (before overlaps are merged) */
+    /* default 1<<25; applies both to the XYZI voxels of all models together and to the
+     * voxels placed by all flattened instances together (before overlaps are merged). Placing
+     * costs 32 bytes per voxel, so a small file of many instances can make the reader hold at
+     * most about 32 * max_voxels bytes (1 GiB by default) besides what its size accounts for */
     uint64_t max_voxels;
     uint32_t max_model_side;            /* each SIZE dimension, default 2048 (MagicaVoxel: 256) */
     /* scene-graph nodes, default 1<<20; applies to the node chunks and to the node visits
