@@ -167,6 +167,13 @@ std::pair<const void *, size_t> contiguous_bytes(py::buffer data, const char *wh
     return {info.ptr, static_cast<size_t>(info.size * info.itemsize)};
 }
 
+// A str or os.PathLike path as the file system's bytes.
+std::string path_of(const py::handle &obj)
+{
+    py::object p = py::module_::import("os").attr("fsencode")(obj);
+    return p.cast<std::string>();
+}
+
 // ---- scenes ---------------------------------------------------------------------------------
 
 struct scene_deleter {
@@ -290,8 +297,9 @@ public:
         return py::make_tuple(py::make_tuple(a[0], a[1], a[2]), py::make_tuple(b[0], b[1], b[2]));
     }
 
-    void save_vox(const std::string &path, uint32_t version) const
+    void save_vox(py::handle path_like, uint32_t version) const
     {
+        std::string path = path_of(path_like);
         dacvox_vox_write_options o;
         dacvox_vox_write_options_defaults(&o);
         o.version = version;
@@ -309,8 +317,9 @@ private:
     py::object voxels_;
 };
 
-Scene read_vox_file(const std::string &path, bool include_hidden, py::object frame)
+Scene read_vox_file(py::handle path_like, bool include_hidden, py::object frame)
 {
+    std::string path = path_of(path_like);
     dacvox_vox_options o;
     dacvox_vox_options_defaults(&o);
     o.include_hidden = include_hidden;
@@ -603,8 +612,9 @@ std::unique_ptr<Blob> build_generated(const std::string &kind, uint32_t size, ui
     return blob_from_words(w, n);
 }
 
-std::unique_ptr<Blob> blob_load(const std::string &path)
+std::unique_ptr<Blob> blob_load(py::handle path_like)
 {
+    std::string path = path_of(path_like);
     uint32_t *w = nullptr;
     size_t n = 0;
     dacvox_error e;
@@ -651,8 +661,9 @@ py::bytes blob_to_bytes(const Blob &b)
     return py::bytes(out);
 }
 
-void blob_save(const Blob &b, const std::string &path)
+void blob_save(const Blob &b, py::handle path_like)
 {
+    std::string path = path_of(path_like);
     dacvox_error e;
     dacvox_status s;
     {

@@ -1,0 +1,82 @@
+"""python -m dacvox info / convert against the dacvox CLI, and stats() against info --json."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import dacvox
+from conftest import corpus_files
+
+
+def pym(*args, check=True):
+    r = subprocess.run([sys.executable, "-m", "dacvox", *map(str, args)], capture_output=True, text=True)
+    if check and r.returncode != 0:
+        raise AssertionError("python -m dacvox %s: %s" % (" ".join(map(str, args)), r.stderr))
+    return r
+
+
+SPECS = ["gen:menger:3", "gen:terrain:40:5", "gen:sphere:20", "gen:color"]
+
+
+@pytest.mark.parametrize("spec", SPECS)
+@pytest.mark.parametrize("flags", [[], ["--geometry-only"], ["--leaf", "4"]])
+def test_convert_and_info_match_the_cli(cli, tmp_path, spec, flags):
+    ours, theirs = tmp_path / "py.dacvox", tmp_path / "cli.dacvox"
+    r = pym("convert", spec, ours, *flags)
+    c = cli("convert", spec, theirs, *flags)
+    assert ours.read_bytes() == theirs.read_bytes()
+    assert r.stdout.replace(str(ours), "OUT") == c.stdout.replace(str(theirs), "OUT")
+    for mode in (["--json"], []):
+        assert pym("info", *mode, theirs).stdout == cli("info", *mode, theirs).stdout
+    st = dacvox.Blob.load(str(ours)).stats()
+    expect = json.loads(cli("info", "--json", theirs).stdout)
+    del expect["file"]
+    assert round(st.pop("bits_per_voxel"), 4) == expect.pop("bits_per_voxel")
+    assert st == expect
+
+
+@pytest.mark.parametrize("path", corpus_files(3), ids=lambda p: p.name)
+def test_convert_corpus_matches_the_cli(cli, tmp_path, path):
+    ours, theirs = tmp_path / "py.dacvox", tmp_path / "cli.dacvox"
+    pym("convert", path, ours)
+    cli("convert", path, theirs)
+    assert ours.read_bytes() == theirs.read_bytes()
+    assert pym("info", "--json", theirs).stdout == cli("info", "--json", theirs).stdout
+
+
+def test_stats_add_up_without_the_cli():
+    blob = dacvox.build(dacvox.generate("terrain", size=40))
+    st = blob.stats()
+    b = st["bytes"]
+    assert b["total"] == blob.nbytes
+    parts = ["header", "directory", "masks_rank", "pointers", "leaves", "palette", "materials", "padding"]
+    assert sum(b[k] for k in parts) == b["total"]
+    assert sum(b["pointers_by_level"]) == b["pointers"] and sum(b["masks_rank_by_level"]) == b["masks_rank"]
+    assert st["voxels"] == len(blob.voxels())
+    assert st["bits_per_voxel"] == pytest.approx(8 * blob.nbytes / st["voxels"])
+    assert len(st["nodes_per_level"]) == st["inner_levels"] and st["nodes_per_level"][0] == 1
+
+
+def test_errors_and_usage(tmp_path):
+    bad = tmp_path / "bad.dacvox"
+    bad.write_bytes(b"\x89DVX\r\n\x1a\n" + bytes(100))
+    r = pym("info", bad, check=False)
+    assert r.returncode == 1 and r.stderr.startswith("dacvox: ") and r.stderr.count("\n") == 1
+    r = pym("convert", "gen:cube", tmp_path / "o.dacvox", check=False)
+    assert r.returncode == 1 and "bad generator" in r.stderr
+    r = pym("convert", tmp_path / "missing.vox", tmp_path / "o.dacvox", check=False)
+    assert r.returncode == 1 and not (tmp_path / "o.dacvox").exists()
+    assert pym(check=False).returncode == 1
+    r = pym("info", "--json", tmp_path / "none.vox", check=False)
+    assert r.returncode == 1
+
+
+def test_info_of_a_vox(tmp_path):
+    path = tmp_path / "m.vox"
+    dacvox.generate("menger", level=2).save_vox(str(path))
+    out = json.loads(pym("info", "--json", path).stdout)
+    assert out["format"] == "vox" and out["voxels"] == 400 and out["bbox_max"] == [8, 8, 8]
+    assert np.array_equal(dacvox.read_vox(path).voxels, dacvox.generate("menger", level=2).voxels)
