@@ -22,7 +22,7 @@
  *
  * Ours is the whole .dacvox blob (include/dacvox/blob.h, default options) of the 2^3-leaf DAG:
  * header, level directory, masks and rank directories, pointers, leaves and, in colour mode, the
- * 1 KiB palette (the baselines store no palette; the CSV gives the palette and header bytes so
+ * palette, entries up to the highest colour index used (the baselines store no palette; the CSV gives the palette and header bytes so
  * they can be taken off). No materials are stored. */
 #define _POSIX_C_SOURCE 200809L
 
