@@ -1,0 +1,140 @@
+/* The examples' test oracle: writes a small generated test scene, and compares a PNG made by
+ * an example (GPU) with libdacvox's CPU renderer of the same orbit view.
+ *
+ *   render_reference scene OUT_DIR
+ *       OUT_DIR/scene.vox and OUT_DIR/scene.dacvox (a coloured terrain, 48 cells wide)
+ *   render_reference compare SCENE(.vox|.dacvox) IMAGE.png AZIMUTH_DEG MAX_MEAN_DIFF [CPU.png]
+ *       mean absolute difference per channel (r, g, b over all pixels, 0..255) of the image
+ *       against dacvox_render_rect at the image's size from (azimuth, elevation 30, scale 1);
+ *       exit 0 when it is at most MAX_MEAN_DIFF, else 1. Writes the CPU image to CPU.png. */
+#include "dacvox/dacvox.h"
+
+#include <png.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int report(const char *what, const dacvox_error *e)
+{
+    fprintf(stderr, "render_reference: %s: %s\n", what, e->message);
+    return 2;
+}
+
+static int write_scene(const char *dir)
+{
+    dacvox_generator gen;
+    dacvox_scene *scene = NULL;
+    dacvox_error e;
+    uint32_t *words = NULL;
+    size_t n = 0;
+    char path[4096];
+    int rc = 0;
+    dacvox_generator_defaults(&gen, DACVOX_GEN_TERRAIN);
+    gen.size = 48;
+    gen.seed = 7;
+    if (dacvox_generate_scene(&gen, &scene, &e) != DACVOX_OK) return report("generate", &e);
+    snprintf(path, sizeof path, "%s/scene.vox", dir);
+    if (dacvox_vox_write_scene_file(path, scene, NULL, &e) != DACVOX_OK) rc = report(path, &e);
+    snprintf(path, sizeof path, "%s/scene.dacvox", dir);
+    if (!rc && (dacvox_blob_from_scene(scene, NULL, NULL, &words, &n, &e) != DACVOX_OK ||
+                dacvox_blob_write_file(path, words, n, &e) != DACVOX_OK))
+        rc = report(path, &e);
+    dacvox_free(NULL, words);
+    dacvox_scene_destroy(scene);
+    return rc;
+}
+
+/* The blob of a .dacvox, or of a .vox converted with default options (as the examples do). */
+static int load_blob(const char *path, uint32_t **words, size_t *n)
+{
+    dacvox_error e;
+    size_t len = strlen(path);
+    if (len > 4 && strcmp(path + len - 4, ".vox") == 0) {
+        dacvox_scene *scene = NULL;
+        dacvox_status st = dacvox_vox_read_file(path, NULL, &scene, &e);
+        if (st == DACVOX_OK) st = dacvox_blob_from_scene(scene, NULL, NULL, words, n, &e);
+        dacvox_scene_destroy(scene);
+        return st == DACVOX_OK ? 0 : report(path, &e);
+    }
+    return dacvox_blob_read_file(path, NULL, words, n, &e) == DACVOX_OK ? 0 : report(path, &e);
+}
+
+static int compare(int argc, char **argv)
+{
+    uint32_t *words = NULL;
+    size_t n = 0, i;
+    dacvox_error e;
+    dacvox_traversal tr;
+    dacvox_tracer tracer;
+    dacvox_blob_stats stats;
+    dacvox_camera cam;
+    png_image img;
+    uint8_t *gpu = NULL, *cpu = NULL;
+    double sum = 0.0, mean, limit = atof(argv[5]);
+    unsigned worst = 0;
+    int rc = 2;
+    if (load_blob(argv[2], &words, &n)) return 2;
+    memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&img, argv[3])) {
+        fprintf(stderr, "render_reference: %s: %s\n", argv[3], img.message);
+        goto done;
+    }
+    img.format = PNG_FORMAT_RGBA;
+    gpu = (uint8_t *)malloc(PNG_IMAGE_SIZE(img));
+    cpu = (uint8_t *)malloc(PNG_IMAGE_SIZE(img));
+    if (!gpu || !cpu || !png_image_finish_read(&img, NULL, gpu, 0, NULL)) {
+        fprintf(stderr, "render_reference: %s: cannot decode\n", argv[3]);
+        goto done;
+    }
+    memset(&cam, 0, sizeof cam);
+    cam.width = img.width;
+    cam.height = img.height;
+    cam.fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
+    if (dacvox_traversal_init(&tr, words, n, &e) != DACVOX_OK || dacvox_blob_get_stats(words, n, &stats, &e) ||
+        dacvox_camera_orbit(&cam, stats.bbox_min, stats.bbox_max, atof(argv[4]), 30.0, 1.0, &e) != DACVOX_OK) {
+        report("camera", &e);
+        goto done;
+    }
+    dacvox_tracer_blob(&tracer, &tr);
+    if (dacvox_render_rect(&tracer, &cam, NULL, 0, 0, cam.width, cam.height, cpu, 4u * cam.width, NULL, &e)) {
+        report("render", &e);
+        goto done;
+    }
+    for (i = 0; i < (size_t)cam.width * cam.height * 4u; i++) {
+        unsigned d;
+        if (i % 4u == 3u) continue; /* alpha: 255 in both */
+        d = (unsigned)abs((int)gpu[i] - (int)cpu[i]);
+        sum += d;
+        if (d > worst) worst = d;
+    }
+    mean = sum / (3.0 * cam.width * cam.height);
+    printf("%s vs CPU render: %ux%u, mean abs difference %.4f (limit %.4f), largest %u\n", argv[3], cam.width,
+           cam.height, mean, limit, worst);
+    if (argc > 6) {
+        png_image out;
+        memset(&out, 0, sizeof out);
+        out.version = PNG_IMAGE_VERSION;
+        out.width = cam.width;
+        out.height = cam.height;
+        out.format = PNG_FORMAT_RGBA;
+        png_image_write_to_file(&out, argv[6], 0, cpu, 0, NULL);
+    }
+    rc = mean <= limit ? 0 : 1;
+done:
+    png_image_free(&img);
+    free(gpu);
+    free(cpu);
+    dacvox_free(NULL, words);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 3 && strcmp(argv[1], "scene") == 0) return write_scene(argv[2]);
+    if ((argc == 6 || argc == 7) && strcmp(argv[1], "compare") == 0) return compare(argc, argv);
+    fprintf(stderr, "usage: render_reference scene OUT_DIR | compare SCENE IMAGE.png AZIMUTH MAX_MEAN [CPU.png]\n");
+    return 2;
+}
