@@ -64,49 +64,67 @@ dacvox_status dv_atomic_open(dv_atomic_file *f, const char *path, dacvox_error *
 {
     size_t n;
     f->file = NULL;
-    f->tmp_path = NULL;
     f->path = NULL;
+    f->tmp_path[0] = '\0';
     if (!path || !*path)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, NULL, DACVOX_NO_OFFSET, "empty output path");
     n = strlen(path);
-    f->path = (char *)malloc(n + 1);
-    f->tmp_path = (char *)malloc(n + 16);
-    if (!f->path || !f->tmp_path) {
-        dv_atomic_abort(f);
-        return dv_error(err, DACVOX_ERROR_OUT_OF_MEMORY, NULL, DACVOX_NO_OFFSET, "out of memory");
-    }
-    memcpy(f->path, path, n + 1);
+    if (n > DV_ATOMIC_PATH_MAX)
+        return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, NULL, DACVOX_NO_OFFSET,
+                        "output path of %lu bytes is longer than %d", (unsigned long)n, DV_ATOMIC_PATH_MAX);
+    f->path = path;
 #if !defined(_WIN32)
     {
+        char name[sizeof f->tmp_path];
         int fd;
-        memcpy(f->tmp_path, path, n);
-        memcpy(f->tmp_path + n, ".tmp-XXXXXX", 12);
-        fd = mkstemp(f->tmp_path);
+        memcpy(name, path, n);
+        memcpy(name + n, ".tmp-XXXXXX", 12);
+        fd = mkstemp(name);
         if (fd < 0) {
             int e = errno;
-            dv_atomic_abort(f);
             return dv_error(err, DACVOX_ERROR_IO, NULL, DACVOX_NO_OFFSET, "cannot create a file next to '%s': %s",
                             path, strerror(e));
         }
+        memcpy(f->tmp_path, name, n + 12); /* only a file that exists is ever removed */
         (void)fchmod(fd, 0644); /* mkstemp makes 0600; outputs are ordinary files */
         f->file = fdopen(fd, "wb");
         if (!f->file) {
             close(fd);
-            remove(f->tmp_path);
             dv_atomic_abort(f);
             return dv_error(err, DACVOX_ERROR_IO, NULL, DACVOX_NO_OFFSET, "cannot open a file next to '%s'", path);
         }
     }
 #else
-    snprintf(f->tmp_path, n + 16, "%s.tmp", path);
+    snprintf(f->tmp_path, sizeof f->tmp_path, "%s.tmp", path);
     f->file = fopen(f->tmp_path, "wb");
     if (!f->file) {
-        dv_atomic_abort(f);
+        f->tmp_path[0] = '\0';
         return dv_error(err, DACVOX_ERROR_IO, NULL, DACVOX_NO_OFFSET, "cannot create '%s.tmp'", path);
     }
 #endif
     return DACVOX_OK;
 }
+
+#if !defined(_WIN32)
+/* Makes a rename durable: fsync the directory that holds path (best effort). */
+static void dv_sync_parent(const char *path)
+{
+    char dir[DV_ATOMIC_PATH_MAX + 1];
+    const char *slash = strrchr(path, '/');
+    size_t n = slash ? (size_t)(slash - path) : 0;
+    int fd;
+    if (!slash) memcpy(dir, ".", 2);
+    else if (n == 0) memcpy(dir, "/", 2);
+    else {
+        memcpy(dir, path, n);
+        dir[n] = '\0';
+    }
+    fd = open(dir, O_RDONLY);
+    if (fd < 0) return;
+    (void)fsync(fd);
+    close(fd);
+}
+#endif
 
 dacvox_status dv_atomic_write(dv_atomic_file *f, const void *data, size_t size, dacvox_error *err)
 {
@@ -139,9 +157,10 @@ dacvox_status dv_atomic_commit(dv_atomic_file *f, dacvox_error *err)
         dv_atomic_abort(f);
         return dv_error(err, DACVOX_ERROR_IO, NULL, DACVOX_NO_OFFSET, "%s", msg);
     }
-    free(f->tmp_path);
-    free(f->path);
-    f->tmp_path = NULL;
+    f->tmp_path[0] = '\0';
+#if !defined(_WIN32)
+    dv_sync_parent(f->path);
+#endif
     f->path = NULL;
     return DACVOX_OK;
 }
@@ -152,12 +171,10 @@ void dv_atomic_abort(dv_atomic_file *f)
         fclose((FILE *)f->file);
         f->file = NULL;
     }
-    if (f->tmp_path) {
+    if (f->tmp_path[0]) {
         remove(f->tmp_path);
-        free(f->tmp_path);
-        f->tmp_path = NULL;
+        f->tmp_path[0] = '\0';
     }
-    free(f->path);
     f->path = NULL;
 }
 

@@ -109,11 +109,16 @@ dacvox_status dv_read_file(const char *path, const dacvox_allocator *a, uint64_t
  * then renamed over path. On failure no file is left behind and an existing path is intact. */
 dacvox_status dv_write_file_atomic(const char *path, const void *data, size_t size, dacvox_error *err);
 
-/* The same, streamed: open, write any number of times, then commit (rename) or abort (remove). */
+/* The same, streamed: open, write any number of times, then commit (rename) or abort (remove).
+ * The temporary file is named PATH.tmp-XXXXXX (mkstemp's letters; PATH.tmp elsewhere), so a
+ * stale one left by a killed process is recognisable. Nothing is allocated: the temporary name
+ * lives in the struct (so a signal handler may unlink tmp_path), and path is borrowed until
+ * commit or abort. A path longer than DV_ATOMIC_PATH_MAX bytes is INVALID_ARGUMENT. */
+#define DV_ATOMIC_PATH_MAX 4096
 typedef struct dv_atomic_file {
-    void *file;      /* FILE* */
-    char *tmp_path;  /* malloc'd */
-    char *path;      /* malloc'd */
+    void *file;                              /* FILE* */
+    const char *path;                        /* the caller's, until commit or abort */
+    char tmp_path[DV_ATOMIC_PATH_MAX + 16];  /* "" when no temporary file exists */
 } dv_atomic_file;
 dacvox_status dv_atomic_open(dv_atomic_file *f, const char *path, dacvox_error *err);
 dacvox_status dv_atomic_write(dv_atomic_file *f, const void *data, size_t size, dacvox_error *err);
