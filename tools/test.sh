@@ -18,6 +18,18 @@ run_suite() {  # run_suite BUILD_DIR CMAKE_ARGS...
 echo "== build and test (gcc, RelWithDebInfo, -Werror)"
 run_suite "$ROOT/build/ci" -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
+echo "== Python binding (pip install . into build/python-venv, pytest)"
+# One venv, reused; the extension's CMake build is kept in build/python-build. PyPI only.
+PY_VENV="$ROOT/build/python-venv"
+if [ ! -x "$PY_VENV/bin/python" ]; then python3 -m venv "$PY_VENV"; fi
+"$PY_VENV/bin/python" -m pip install -q scikit-build-core pybind11 numpy pytest
+CMAKE_BUILD_PARALLEL_LEVEL="$JOBS" "$PY_VENV/bin/python" -m pip install -q --no-build-isolation \
+  -Cbuild-dir="$ROOT/build/python-build" "$ROOT"
+# The CLI of the suite above is the reference for the round-trip tests. Any pytest failure,
+# pytest's exit 5 (no test collected) included, stops this script (set -e).
+(cd "$ROOT/build" && DACVOX_CLI="$ROOT/build/ci/tools/cli/dacvox" \
+  "$PY_VENV/bin/python" -m pytest -q -p no:cacheprovider "$ROOT/bindings/python/tests")
+
 echo "== build and test (ASan + UBSan)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite "$ROOT/build/ci-asan" -DCMAKE_BUILD_TYPE=Debug -DDACVOX_SANITIZE=ON -DDACVOX_BUILD_BENCH=OFF

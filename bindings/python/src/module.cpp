@@ -1076,16 +1076,25 @@ PYBIND11_MODULE(_dacvox, m)
         .def("__repr__", [](const Blob &b) { return "<dacvox.Blob " + std::to_string(b.nbytes()) + " bytes>"; });
 
     m.def("read_vox_file", &read_vox_file, py::arg("path"), py::arg("include_hidden") = false,
-          py::arg("frame") = py::none());
+          py::arg("frame") = py::none(), "Reads a .vox file (use dacvox.read_vox).");
     m.def("read_vox_bytes", &read_vox_bytes, py::arg("data"), py::arg("include_hidden") = false,
-          py::arg("frame") = py::none());
+          py::arg("frame") = py::none(), "Reads a .vox from bytes (use dacvox.read_vox).");
     m.def("from_voxels", &from_voxels, py::arg("voxels"), py::arg("colors") = py::none(),
-          py::arg("palette") = py::none());
+          py::arg("palette") = py::none(),
+          "A scene from numpy voxels: (N, 4) integer x, y, z, c, or (N, 3) cells with colors (None: 1,\n"
+          "an int, or an (N,) array). c must be 1..255; the last voxel of a cell wins. palette:\n"
+          "(256, 4) or (256, 3) integers 0..255 (row c = colour of index c), None for the default.");
     m.def("generate", &generate, py::arg("kind"), py::arg("size") = 64u, py::arg("level") = 3u,
-          py::arg("seed") = uint64_t{1}, py::arg("max_voxels") = uint64_t{1} << 28);
+          py::arg("seed") = uint64_t{1}, py::arg("max_voxels") = uint64_t{1} << 28,
+          "A built-in scene: kind 'menger' (level 0..12), 'terrain' (size, seed), 'sphere', 'shell'\n"
+          "(size) or 'color'. LimitError past max_voxels.");
     m.def("build", &build, py::arg("scene"), py::arg("geometry_only") = false, py::arg("leaf") = 2u,
-          py::arg("read_cost") = py::none());
+          py::arg("read_cost") = py::none(),
+          "Builds the scene's DAG and encodes it as a blob (leaf 2 or 4; geometry_only drops colours;\n"
+          "read_cost: the encoder's price of a read, None for the library default).");
     m.def("build_generated", &build_generated, py::arg("kind"), py::arg("size") = 64u, py::arg("level") = 3u,
           py::arg("seed") = uint64_t{1}, py::arg("geometry_only") = false, py::arg("leaf") = 2u,
-          py::arg("brick") = 64u, py::arg("read_cost") = py::none());
+          py::arg("brick") = 64u, py::arg("read_cost") = py::none(),
+          "A generated scene built brick by brick (memory follows the unique nodes, not the voxels),\n"
+          "as `dacvox convert gen:KIND...` does; the same blob as the CLI's.");
 }
