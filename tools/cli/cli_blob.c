@@ -3,6 +3,7 @@
 #  define _POSIX_C_SOURCE 200809L
 #endif
 #include "cli_internal.h"
+#include "cli_output.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -172,7 +173,7 @@ int cli_cmd_convert(cli_ctx *ctx, int argc, char **argv)
         if (s != DACVOX_OK) return cli_fail_status(ctx, in, s, &e);
         s = dacvox_blob_from_scene(sc, &bo, &o, &w, &n, &e);
     }
-    if (s == DACVOX_OK) s = dacvox_blob_write_file(out, w, n, &e);
+    if (s == DACVOX_OK) s = cli_write_words(out, w, n, &e); /* atomic, removed on SIGINT/SIGTERM */
     if (s != DACVOX_OK) rc = cli_fail_status(ctx, "convert", s, &e);
     else print_summary(ctx, out, w, n);
     dacvox_free(NULL, w);

@@ -1,5 +1,6 @@
 /* PNG output through libpng: the image is encoded in memory, then written atomically
  * (temporary file + rename), so a failed render never leaves a partial picture. */
+#include "cli_output.h"
 #include "cli_render.h"
 
 #include "util.h"
@@ -97,7 +98,7 @@ dacvox_status cli_png_write(const char *path, const uint8_t *rgba, uint32_t widt
         return dv_error(err, s.oom ? DACVOX_ERROR_OUT_OF_MEMORY : DACVOX_ERROR_INTERNAL, "png", DACVOX_NO_OFFSET,
                         "PNG encoding failed: %s", why);
     }
-    st = dv_write_file_atomic(path, s.data, s.len, err);
+    st = cli_write_file(path, s.data, s.len, err); /* atomic, removed on SIGINT/SIGTERM */
     free(s.data);
     return st;
 }

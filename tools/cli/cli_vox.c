@@ -1,5 +1,6 @@
 /* info, dump and generate for MagicaVoxel .vox files and built-in scenes. */
 #include "cli_internal.h"
+#include "cli_output.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -207,9 +208,12 @@ int cli_cmd_generate(cli_ctx *ctx, int argc, char **argv)
     s = dacvox_generator_palette(&g, pal, &e);
     if (s == DACVOX_OK) s = dacvox_generate_voxels(&g, &vox, &n, &e);
     if (s == DACVOX_OK) {
-        dacvox_vox_write_options wo;
-        dacvox_vox_write_options_defaults(&wo);
-        s = dacvox_vox_write_file(out, vox, (size_t)n, pal, &wo, &e);
+        /* atomic, removed on SIGINT/SIGTERM (dacvox_vox_write checks its input before writing) */
+        cli_output o;
+        s = cli_output_open(&o, out, &e);
+        if (s == DACVOX_OK) s = dacvox_vox_write(vox, (size_t)n, pal, NULL, cli_output_write, &o, &e);
+        if (s == DACVOX_OK) s = cli_output_commit(&o, &e);
+        else cli_output_abort(&o);
     }
     dacvox_free(g.allocator, vox);
     if (s != DACVOX_OK) return cli_fail_status(ctx, "generate", s, &e);
