@@ -6,7 +6,9 @@
  *   render_reference compare SCENE(.vox|.dacvox) IMAGE.png AZIMUTH_DEG MAX_MEAN_DIFF [CPU.png]
  *       mean absolute difference per channel (r, g, b over all pixels, 0..255) of the image
  *       against dacvox_render_rect at the image's size from (azimuth, elevation 30, scale 1);
- *       exit 0 when it is at most MAX_MEAN_DIFF, else 1. Writes the CPU image to CPU.png. */
+ *       exit 0 when it is at most MAX_MEAN_DIFF, else 1. Writes the CPU image to CPU.png.
+ *   render_reference compare-grey SCENE.vox ...
+ *       the same against the scene's geometry only (every cell grey, as an SVDAG32 image). */
 #include "dacvox/dacvox.h"
 
 #include <png.h>
@@ -46,15 +48,19 @@ static int write_scene(const char *dir)
     return rc;
 }
 
-/* The blob of a .dacvox, or of a .vox converted with default options (as the examples do). */
-static int load_blob(const char *path, uint32_t **words, size_t *n)
+/* The blob of a .dacvox, or of a .vox converted with default options (as the examples do) or
+ * geometry only (grey: what the viewer's SVDAG32 baseline shows). */
+static int load_blob(const char *path, int geometry_only, uint32_t **words, size_t *n)
 {
     dacvox_error e;
     size_t len = strlen(path);
     if (len > 4 && strcmp(path + len - 4, ".vox") == 0) {
         dacvox_scene *scene = NULL;
+        dacvox_build_options build;
         dacvox_status st = dacvox_vox_read_file(path, NULL, &scene, &e);
-        if (st == DACVOX_OK) st = dacvox_blob_from_scene(scene, NULL, NULL, words, n, &e);
+        dacvox_build_options_defaults(&build);
+        build.geometry_only = geometry_only;
+        if (st == DACVOX_OK) st = dacvox_blob_from_scene(scene, &build, NULL, words, n, &e);
         dacvox_scene_destroy(scene);
         return st == DACVOX_OK ? 0 : report(path, &e);
     }
@@ -75,7 +81,7 @@ static int compare(int argc, char **argv)
     double sum = 0.0, mean, limit = atof(argv[5]);
     unsigned worst = 0;
     int rc = 2;
-    if (load_blob(argv[2], &words, &n)) return 2;
+    if (load_blob(argv[2], strcmp(argv[1], "compare-grey") == 0, &words, &n)) return 2;
     memset(&img, 0, sizeof img);
     img.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_file(&img, argv[3])) {
@@ -134,7 +140,8 @@ done:
 int main(int argc, char **argv)
 {
     if (argc == 3 && strcmp(argv[1], "scene") == 0) return write_scene(argv[2]);
-    if ((argc == 6 || argc == 7) && strcmp(argv[1], "compare") == 0) return compare(argc, argv);
-    fprintf(stderr, "usage: render_reference scene OUT_DIR | compare SCENE IMAGE.png AZIMUTH MAX_MEAN [CPU.png]\n");
+    if ((argc == 6 || argc == 7) && (strcmp(argv[1], "compare") == 0 || strcmp(argv[1], "compare-grey") == 0))
+        return compare(argc, argv);
+    fprintf(stderr, "usage: render_reference scene OUT_DIR | compare[-grey] SCENE IMAGE.png AZIMUTH MAX_MEAN [CPU.png]\n");
     return 2;
 }

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The viewer in scripted mode under xvfb-run: a few frames from a fixed orbit, a screenshot,
+# compared with the CPU renderer of the same view (threshold and reasons: run_headless.sh);
+# the same with the SVDAG32 baseline (B) against the geometry-only CPU render; and a wrong
+# view must fail. Skipped (77) without xvfb-run or when no GL 4.3 context can be had.
+set -euo pipefail
+VIEWER="$1"; REF="$2"; WORK="$3"
+command -v xvfb-run >/dev/null || { echo "no xvfb-run: skipped"; exit 77; }
+rm -rf "$WORK"; mkdir -p "$WORK"
+export MESA_SHADER_CACHE_DIR="$WORK/mesa-cache"
+"$REF" scene "$WORK"
+run() { # out.png azimuth [flags...]
+  local out="$1" az="$2"; shift 2
+  set +e
+  xvfb-run -a "$VIEWER" "$WORK/scene.vox" --size 256x192 --frames 4 --camera "orbit:$az" --screenshot "$out" "$@"
+  local rc=$?
+  set -e
+  if [ $rc -eq 77 ]; then echo "no OpenGL 4.3 context under xvfb: skipped"; exit 77; fi
+  [ $rc -eq 0 ]
+}
+run "$WORK/ours_30.png" 30
+"$REF" compare "$WORK/scene.vox" "$WORK/ours_30.png" 30 0.5
+run "$WORK/svdag32_135.png" 135 --baseline
+"$REF" compare-grey "$WORK/scene.vox" "$WORK/svdag32_135.png" 135 0.5
+if "$REF" compare "$WORK/scene.vox" "$WORK/ours_30.png" 40 0.5; then
+  echo "negative control passed: the comparison cannot tell views apart" >&2; exit 1
+fi
+# The .dacvox path of the loader gives the same picture as the .vox one.
+set +e
+xvfb-run -a "$VIEWER" "$WORK/scene.dacvox" --size 256x192 --frames 2 --camera orbit:30 --screenshot "$WORK/blob_30.png"
+rc=$?
+set -e
+[ $rc -eq 0 ]
+"$REF" compare "$WORK/scene.dacvox" "$WORK/blob_30.png" 30 0.5
+echo "viewer: screenshots match the CPU renderer"
