@@ -1,7 +1,7 @@
 /* Atomic CLI outputs, removed on SIGINT/SIGTERM/SIGHUP (see cli_output.h). The handler only
  * reads a pointer to the temporary name held in the open dv_atomic_file and calls unlink and
- * raise, both async-signal-safe. A signal between mkstemp and registration, or SIGKILL, can
- * leave a stale PATH.tmp-XXXXXX, never a partial PATH. */
+ * raise, both async-signal-safe. Only SIGKILL (or a crash) can leave a stale PATH.tmp-XXXXXX,
+ * never a partial PATH. */
 #if !defined(_WIN32) && !defined(_POSIX_C_SOURCE)
 #  define _POSIX_C_SOURCE 200809L
 #endif
@@ -45,8 +45,22 @@ int cli_signals_install(void)
 
 dacvox_status cli_output_open(cli_output *out, const char *path, dacvox_error *err)
 {
-    dacvox_status s = dv_atomic_open(&out->file, path, err);
+    dacvox_status s;
+#if !defined(_WIN32)
+    /* Held back from mkstemp until registration, so a signal in between still removes the
+     * file (test_atomic hits that window when it signals as soon as the file appears). */
+    sigset_t block, old;
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    sigaddset(&block, SIGHUP);
+    (void)pthread_sigmask(SIG_BLOCK, &block, &old);
+#endif
+    s = dv_atomic_open(&out->file, path, err);
     if (s == DACVOX_OK) pending_tmp = out->file.tmp_path;
+#if !defined(_WIN32)
+    (void)pthread_sigmask(SIG_SETMASK, &old, NULL);
+#endif
     return s;
 }
 
