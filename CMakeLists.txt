@@ -86,6 +86,7 @@ endif()
 if(DACVOX_INSTALL)
   include(CMakePackageConfigHelpers)
   install(DIRECTORY include/dacvox DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES bindings/cpp/dacvox.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dacvox)
   install(DIRECTORY glsl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dacvox/glsl FILES_MATCHING PATTERN "*.glsl")
   install(EXPORT dacvoxTargets NAMESPACE dacvox:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dacvox)
   configure_package_config_file(cmake/dacvoxConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/dacvoxConfig.cmake"

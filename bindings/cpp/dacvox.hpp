@@ -82,6 +82,13 @@ public:
         check(dacvox_vox_read_file(path.c_str(), options, &s, &e), e);
         return scene(s);
     }
+    static scene generate(const dacvox_generator &gen)
+    {
+        dacvox_error e{};
+        dacvox_scene *s = nullptr;
+        check(dacvox_generate_scene(&gen, &s, &e), e);
+        return scene(s);
+    }
     static scene from_voxels(view<dacvox_voxel> voxels, const dacvox_rgba *palette = nullptr)
     {
         dacvox_error e{};
