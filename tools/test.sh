@@ -15,8 +15,10 @@ run_suite() {  # run_suite BUILD_DIR CMAKE_ARGS...
   (cd "$dir" && MESA_SHADER_CACHE_DIR="$dir/mesa-cache" ctest --output-on-failure -j "$JOBS")
 }
 
-echo "== build and test (gcc, RelWithDebInfo, -Werror)"
-run_suite "$ROOT/build/ci" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+echo "== build and test (gcc, RelWithDebInfo, -Werror, examples)"
+# The examples' tests (tests/examples) run the viewer under xvfb-run -a and the headless
+# example on EGL surfaceless / OSMesa, and build examples/embed against cmake --install.
+run_suite "$ROOT/build/ci" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDACVOX_BUILD_EXAMPLES=ON
 
 echo "== Python binding (pip install . into build/python-venv, pytest)"
 # One venv, reused; the extension's CMake build is kept in build/python-build. PyPI only.
