@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's main command: installs what is missing, builds, generates a scene,
-# converts it to a .dacvox blob and prints what the library makes of it.
+# converts it to a .dacvox blob, prints what the library makes of it and renders a picture.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$PWD"
@@ -15,3 +15,5 @@ mkdir -p "$OUT"
 "$DV" convert "$OUT/terrain.vox" "$OUT/terrain.dacvox"
 "$DV" validate "$OUT/terrain.dacvox"
 "$DV" info "$OUT/terrain.dacvox"
+"$DV" render "$OUT/terrain.dacvox" -o "$OUT/terrain.png" --size 960x540 --shadows
+echo "wrote $OUT/terrain.png"
