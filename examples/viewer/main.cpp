@@ -2,7 +2,7 @@
 // glsl/dacvox.glsl include (see README "For engine developers").
 //
 //   dacvox_viewer [scene.vox|scene.dacvox] [--size WxH] [--no-vsync]
-//                 [--baseline] [--frames N --camera orbit:DEG --screenshot out.png]
+//                 [--baseline] [--frames N --camera orbit:DEG[:ELEV[:DIST]] --screenshot out.png]
 // (--frames: scripted, exits after N frames; --baseline: start on SVDAG32.)
 //
 // Mouse drag: orbit (or look, in fly mode); wheel: zoom (or fly speed); Tab: orbit / fly;
@@ -30,7 +30,7 @@ struct options {
     int width = 960, height = 720;
     bool vsync = true;
     long frames = 0;          // > 0: scripted
-    double orbit_deg = 30.0;
+    double orbit_deg = 30.0, orbit_elevation = 30.0, orbit_distance = 1.0; // --camera orbit:DEG[:ELEV[:DIST]]
     std::string screenshot;
     bool baseline = false;    // start on the SVDAG32 baseline (as after B)
 };
@@ -51,7 +51,7 @@ struct app {
 [[noreturn]] void usage()
 {
     std::fprintf(stderr, "usage: dacvox_viewer [scene.vox|scene.dacvox] [--size WxH] [--no-vsync]\n"
-                         "                     [--baseline] [--frames N] [--camera orbit:DEG] [--screenshot out.png]\n");
+                         "                     [--baseline] [--frames N] [--camera orbit:DEG[:ELEV[:DIST]]] [--screenshot out.png]\n");
     std::exit(2);
 }
 
@@ -73,7 +73,8 @@ options parse(int argc, char **argv)
         } else if (a == "--camera") {
             std::string c = next();
             if (c.rfind("orbit:", 0) != 0) usage();
-            o.orbit_deg = std::atof(c.c_str() + 6);
+            if (std::sscanf(c.c_str() + 6, "%lf:%lf:%lf", &o.orbit_deg, &o.orbit_elevation, &o.orbit_distance) < 1)
+                usage();
         } else if (a == "--baseline") {
             o.baseline = true;
         } else if (a == "--screenshot") {
@@ -95,6 +96,8 @@ void load(app &a, const std::string &path)
         a.scene = std::move(s);
         a.orbit = viewer::orbit_camera{};
         a.orbit.azimuth = a.opt.orbit_deg;
+        a.orbit.elevation = a.opt.orbit_elevation;
+        a.orbit.distance = a.opt.orbit_distance;
         a.flying = false;
         int ext = 1;
         for (int i = 0; i < 3; i++) ext = std::max(ext, a.scene->bbox_max[i] - a.scene->bbox_min[i] + 1);

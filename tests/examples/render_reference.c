@@ -1,8 +1,10 @@
 /* The examples' test oracle: writes a small generated test scene, and compares a PNG made by
  * an example (GPU) with libdacvox's CPU renderer of the same orbit view.
  *
- *   render_reference scene OUT_DIR
- *       OUT_DIR/scene.vox and OUT_DIR/scene.dacvox (a coloured terrain, 48 cells wide)
+ *   render_reference scene OUT_DIR [KIND SIZE]
+ *       OUT_DIR/scene.vox and OUT_DIR/scene.dacvox: a generated scene, by default a coloured
+ *       terrain 48 cells wide (KIND: menger, terrain, sphere, shell, color; SIZE: side, or
+ *       the sponge's level)
  *   render_reference compare SCENE(.vox|.dacvox) IMAGE.png AZIMUTH_DEG MAX_MEAN_DIFF [CPU.png]
  *       mean absolute difference per channel (r, g, b over all pixels, 0..255) of the image
  *       against dacvox_render_rect at the image's size from (azimuth, elevation 30, scale 1);
@@ -24,7 +26,7 @@ static int report(const char *what, const dacvox_error *e)
     return 2;
 }
 
-static int write_scene(const char *dir)
+static int write_scene(const char *dir, const char *kind, const char *size)
 {
     dacvox_generator gen;
     dacvox_scene *scene = NULL;
@@ -33,8 +35,14 @@ static int write_scene(const char *dir)
     size_t n = 0;
     char path[4096];
     int rc = 0;
-    dacvox_generator_defaults(&gen, DACVOX_GEN_TERRAIN);
-    gen.size = 48;
+    dacvox_generator_kind k = DACVOX_GEN_TERRAIN;
+    if (kind && dacvox_generator_kind_from_name(kind, &k) != DACVOX_OK) {
+        fprintf(stderr, "render_reference: unknown scene kind %s\n", kind);
+        return 2;
+    }
+    dacvox_generator_defaults(&gen, k);
+    gen.size = size ? (uint32_t)strtoul(size, NULL, 10) : 48u;
+    gen.level = size ? (uint32_t)strtoul(size, NULL, 10) : 3u;
     gen.seed = 7;
     if (dacvox_generate_scene(&gen, &scene, &e) != DACVOX_OK) return report("generate", &e);
     snprintf(path, sizeof path, "%s/scene.vox", dir);
@@ -139,9 +147,10 @@ done:
 
 int main(int argc, char **argv)
 {
-    if (argc == 3 && strcmp(argv[1], "scene") == 0) return write_scene(argv[2]);
+    if ((argc == 3 || argc == 5) && strcmp(argv[1], "scene") == 0)
+        return write_scene(argv[2], argc == 5 ? argv[3] : NULL, argc == 5 ? argv[4] : NULL);
     if ((argc == 6 || argc == 7) && (strcmp(argv[1], "compare") == 0 || strcmp(argv[1], "compare-grey") == 0))
         return compare(argc, argv);
-    fprintf(stderr, "usage: render_reference scene OUT_DIR | compare[-grey] SCENE IMAGE.png AZIMUTH MAX_MEAN [CPU.png]\n");
+    fprintf(stderr, "usage: render_reference scene OUT_DIR [KIND SIZE] | compare[-grey] SCENE IMAGE.png AZIMUTH MAX_MEAN [CPU.png]\n");
     return 2;
 }
