@@ -31,7 +31,7 @@
 /* ================================ language bridge ================================ */
 #ifdef DACVOX_C
 /* C99: libdacvox/traverse_shared.h has defined dvt_buf, DVT_READ, DVT_READ_HDR, DVT_STEP,
- * DVT_LEVEL, the vector structs and DVT_AS_INT before including this file. */
+ * DVT_LEVEL, the vector structs, dvt_popcount and DVT_AS_INT before including this file. */
 #define DVT_FN static inline
 #define DVT_BUF_PARAM dvt_buf *buf,
 #define DVT_BUF_ONLY_PARAM dvt_buf *buf
@@ -45,7 +45,7 @@
 #define DVT_U(x) ((uint32_t)(x))
 #define DVT_I(x) ((int32_t)(x))
 #define DVT_F(x) ((float)(x))
-#define DVT_POPCOUNT(x) dv_popcount32(x)
+#define DVT_POPCOUNT(x) dvt_popcount(x)
 #define DVT_FLOOR(x) floorf(x)
 #define DVT_ABS(x) fabsf(x)
 #define DVT_INF ((float)INFINITY)

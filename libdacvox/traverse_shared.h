@@ -26,6 +26,19 @@ typedef struct dvt_uvec3 {
     uint32_t x, y, z;
 } dvt_uvec3;
 
+/* Set bits of v, inline: __builtin_popcount is a libgcc call unless the target has POPCNT,
+ * and the traversal counts bits at every step. */
+static inline uint32_t dvt_popcount(uint32_t v)
+{
+#if defined(__GNUC__) && defined(__POPCNT__)
+    return (uint32_t)__builtin_popcount(v);
+#else
+    v = v - ((v >> 1) & 0x55555555u);
+    v = (v & 0x33333333u) + ((v >> 2) & 0x33333333u);
+    return (((v + (v >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24;
+#endif
+}
+
 /* A header word as the int32 it stores, without implementation-defined conversions. */
 static inline int32_t dvt_as_int(uint32_t v) { return v <= 0x7FFFFFFFu ? (int32_t)v : -(int32_t)(~v) - 1; }
 #define DVT_AS_INT(v) dvt_as_int(v)
