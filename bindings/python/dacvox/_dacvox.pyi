@@ -57,11 +57,11 @@ class Blob:
     def occluded(self, origins: npt.ArrayLike, dirs: npt.ArrayLike, t_max: float = ...,
                  threads: int = 0) -> npt.NDArray[np.bool_]: ...
     def camera_rays(self, width: int, height: int, eye: Optional[_Vec3] = None, target: Optional[_Vec3] = None,
-                    up: _Vec3 = (0, 0, 1), fov: float = 45.0, azimuth: float = 35.0, elevation: float = 30.0,
+                    up: _Vec3 = (0, 0, 1), fov: float = 45.0, azimuth: float = 30.0, elevation: float = 20.0,
                     distance: float = 1.0) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.float32]]: ...
     def render(self, width: int, height: int, eye: Optional[_Vec3] = None, target: Optional[_Vec3] = None,
-               up: _Vec3 = (0, 0, 1), fov: float = 45.0, shadows: bool = False, azimuth: float = 35.0,
-               elevation: float = 30.0, distance: float = 1.0, light: Optional[_Vec3] = None,
+               up: _Vec3 = (0, 0, 1), fov: float = 45.0, shadows: bool = False, azimuth: float = 30.0,
+               elevation: float = 20.0, distance: float = 1.0, light: Optional[_Vec3] = None,
                ambient: Optional[float] = None, background: Optional[_Vec3] = None,
                threads: int = 0) -> npt.NDArray[np.uint8]: ...
     def stats(self) -> Dict[str, Any]: ...

@@ -139,3 +139,68 @@ def test_render_matches_traced_rays_and_the_documented_shading():
     assert (away == np.array([40, 46, 58])).all()
     shadowed = blob.render(w, h, shadows=True)
     assert (shadowed.astype(int) <= img.astype(int)).all()
+
+
+def decode_png_rgb(data):
+    """An 8-bit RGB PNG as (H, W, 3) uint8 (the five row filters undone), for the CLI's images."""
+    import struct
+    import zlib
+
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat = 8, b""
+    while pos < len(data):
+        n, tag = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if tag == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            assert (depth, ctype) == (8, 2)
+        elif tag == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    stride = 3 * w
+    out = np.zeros((h, stride), dtype=np.int32)
+    prev = np.zeros(stride, dtype=np.int32)
+    for y in range(h):
+        f = raw[y * (stride + 1)]
+        line = np.frombuffer(raw, np.uint8, stride, y * (stride + 1) + 1).astype(np.int32)
+        cur = np.zeros(stride, dtype=np.int32)
+        for i in range(stride):
+            a = cur[i - 3] if i >= 3 else 0
+            b = prev[i]
+            c = prev[i - 3] if i >= 3 else 0
+            if f == 0:
+                pred = 0
+            elif f == 1:
+                pred = a
+            elif f == 2:
+                pred = b
+            elif f == 3:
+                pred = (a + b) // 2
+            else:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+            cur[i] = (line[i] + pred) & 0xFF
+        out[y] = cur
+        prev = cur
+    return out.reshape(h, w, 3).astype(np.uint8)
+
+
+@pytest.mark.parametrize("camera", ["orbit", "eye"])
+def test_render_matches_the_cli(cli, tmp_path, camera):
+    r = cli("render", "--help", check=False)
+    if "unknown command" in r.stderr:
+        pytest.skip("this CLI has no render command yet")
+    blob = dacvox.build(dacvox.generate("shell", size=20))
+    path, png = tmp_path / "s.dacvox", tmp_path / "s.png"
+    blob.save(str(path))
+    if camera == "orbit":
+        cli("render", path, "-o", png, "--size", "40x30", "--fov", "45", "--orbit", "30", "--elevation", "20",
+            "--threads", "1")
+        ours = blob.render(40, 30)
+    else:
+        cli("render", path, "-o", png, "--size", "40x30", "--eye", "-20,-25,30", "--target", "10,10,10",
+            "--fov", "45", "--threads", "1")
+        ours = blob.render(40, 30, eye=(-20, -25, 30), target=(10, 10, 10))
+    assert np.array_equal(decode_png_rgb(png.read_bytes()), ours)
