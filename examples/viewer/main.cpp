@@ -198,7 +198,7 @@ void fly_move(app &a, GLFWwindow *w, double dt)
     a.fly.eye += m * (a.fly_speed * dt);
 }
 
-void set_title(GLFWwindow *w, const app &a, double frame_s, double gpu_s, std::uint32_t pixels)
+std::string status_line(const app &a, double frame_s, double gpu_s, std::uint32_t pixels)
 {
     char t[512];
     if (!a.scene) {
@@ -210,7 +210,7 @@ void set_title(GLFWwindow *w, const app &a, double frame_s, double gpu_s, std::u
                       a.scene->name.c_str(), base ? "[SVDAG32]" : "[ours]", a.scene->blob->bytes(),
                       a.scene->svdag32.size() * 4, frame_s * 1e3, mrays, a.flying ? "fly" : "orbit");
     }
-    glfwSetWindowTitle(w, t);
+    return t;
 }
 
 } // namespace
@@ -271,11 +271,13 @@ int main(int argc, char **argv)
                 glClear(GL_COLOR_BUFFER_BIT);
             }
             glfwSwapBuffers(win);
+            std::string status = status_line(a, dt, gpu_s, std::uint32_t(fw) * std::uint32_t(fh));
             if (now - title_at > 0.25) {
-                set_title(win, a, dt, gpu_s, std::uint32_t(fw) * std::uint32_t(fh));
+                glfwSetWindowTitle(win, status.c_str());
                 title_at = now;
             }
             if (a.opt.frames > 0 && frame + 1 >= a.opt.frames) {
+                std::printf("%s\n", status.c_str()); // the title bar's last figures, for logs
                 if (!a.opt.screenshot.empty() && !screenshot(a, a.opt.screenshot)) rc = 1;
                 break;
             }

@@ -26,6 +26,9 @@ uint shade(uint rgb, uint shift, float k) {
     return uint(clamp(v, 0.0, 255.0));
 }
 void main() {
+#ifdef DACVOX_SHARED_LEVELS
+    dacvox_load_levels(); // has a barrier: every invocation calls it before any returns
+#endif
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, imageSize(target)))) return;
     precise vec3 dir = (dir00 + float(p.x) * du) + float(p.y) * dv;
@@ -98,7 +101,8 @@ static GLuint link(std::initializer_list<GLuint> shaders)
 renderer::renderer(const std::string &glsl_path)
 {
     std::string include = read_text(glsl_path);
-    trace_[0] = link({compile(GL_COMPUTE_SHADER, {TRACE_HEAD, include.c_str(), TRACE_MAIN})});
+    // Ours keeps the per-level descriptors in shared memory (read once per work group).
+    trace_[0] = link({compile(GL_COMPUTE_SHADER, {TRACE_HEAD, "#define DACVOX_SHARED_LEVELS 1\n", include.c_str(), TRACE_MAIN})});
     trace_[1] = link({compile(GL_COMPUTE_SHADER, {TRACE_HEAD, "#define DACVOX_SVDAG32 1\n", include.c_str(), TRACE_MAIN})});
     display_ = link({compile(GL_VERTEX_SHADER, {DISPLAY_VS}), compile(GL_FRAGMENT_SHADER, {DISPLAY_FS})});
     glGenVertexArrays(1, &vao_);
