@@ -153,3 +153,22 @@ def test_corpus_counts_match_the_manifest():
         box = [int(v) for v in r["bbox_min"].split(",")], [int(v) for v in r["bbox_max"].split(",")]
         assert [list(b) for b in scene.bbox] == list(box), r["file"]
         assert len(scene.models) == int(r["models"]), r["file"]
+        assert sum(i["hidden"] for i in scene.instances) == int(r["hidden_instances"]), r["file"]
+        everything = dacvox.read_vox(corpus_dir() / r["file"], include_hidden=True)
+        assert everything.num_voxels == int(r["voxels"]), r["file"]
+
+
+def test_animation_frames_of_a_pack_file():
+    # 0.98 PACK animations (several models, no scene graph): frame N is model N modulo the count.
+    rows = [r for r in corpus_manifest() if int(r["models"]) > 1 and "no scene graph" in r["notes"]]
+    if not rows:
+        pytest.skip("no PACK animation in the corpus")
+    path = corpus_dir() / rows[0]["file"]
+    static = dacvox.read_vox(path)
+    assert np.array_equal(dacvox.read_vox(path, frame=0).voxels, static.voxels)
+    for k in range(len(static.models) + 1):
+        m = static.models[k % len(static.models)]
+        cells = {tuple(v[:3]) for v in m["voxels"].tolist() if v[3] != 0}
+        assert dacvox.read_vox(path, frame=k).num_voxels == len(cells)
+    with pytest.raises(ValueError):
+        dacvox.read_vox(path, frame=-1)
