@@ -2,7 +2,9 @@
  * MAX_VOXELS voxels inside a box of side at most 2^7, placed anywhere in int32 space), which is
  * built in both modes with 2^3 and 4^3 leaves, encoded with layout choices taken from the input,
  * validated and decoded. The decoded cells must be exactly the input's (last voxel of a cell
- * wins; colour 1 in geometry-only mode), found by an independent sort; else abort (a finding).
+ * wins; colour 1 in geometry-only mode), found by an independent sort, and the same cells built
+ * brick by brick (bricks of 1, 2 or 4 leaves, scrambled order) over their bounding box must
+ * encode to the same bytes; else abort (a finding).
  *
  * Input: byte 0 box side exponent (low 3 bits) and layout flags, bytes 1..12 the corner
  * (three int32), then 4 bytes per voxel: x, y, z (modulo the side) and the colour (0 -> 1). */
@@ -23,6 +25,41 @@ static int cmp_cell(const void *a, const void *b)
     if (p->x != q->x) return p->x < q->x ? -1 : 1;
     if (p->y != q->y) return p->y < q->y ? -1 : 1;
     if (p->z != q->z) return p->z < q->z ? -1 : 1;
+    return 0;
+}
+
+/* Bricks of the brick build: side and grid origin, and a scrambled order of the bricks. */
+static uint32_t brick_side;
+static int32_t brick_lo[3];
+
+static void brick_corner(const dacvox_voxel *v, int32_t corner[3])
+{
+    const int32_t c[3] = {v->x, v->y, v->z};
+    int k;
+    for (k = 0; k < 3; k++)
+        corner[k] = (int32_t)((int64_t)brick_lo[k] + ((int64_t)c[k] - brick_lo[k]) / brick_side * brick_side);
+}
+
+static uint32_t brick_key(const dacvox_voxel *v)
+{
+    int32_t c[3];
+    uint32_t h;
+    brick_corner(v, c);
+    h = (uint32_t)c[0] * 0x9E3779B1u ^ (uint32_t)c[1] * 0x85EBCA77u ^ (uint32_t)c[2] * 0xC2B2AE3Du;
+    return h ^ (h >> 15);
+}
+
+static int cmp_brick(const void *a, const void *b)
+{
+    const dacvox_voxel *p = (const dacvox_voxel *)a, *q = (const dacvox_voxel *)b;
+    int32_t cp[3], cq[3];
+    uint32_t kp = brick_key(p), kq = brick_key(q);
+    int k;
+    if (kp != kq) return kp < kq ? -1 : 1;
+    brick_corner(p, cp);
+    brick_corner(q, cq);
+    for (k = 0; k < 3; k++)
+        if (cp[k] != cq[k]) return cp[k] < cq[k] ? -1 : 1;
     return 0;
 }
 
@@ -52,6 +89,46 @@ static size_t reference(const dacvox_voxel *in, size_t n, int geometry, dacvox_v
     return m;
 }
 
+/* Builds sorted distinct cells brick by brick (add_sparse per brick of side `side`, bricks in
+ * a scrambled order) over an extent that is exactly their bounding box. */
+static dacvox_dag *build_bricks(const dacvox_voxel *cells, size_t m, const dacvox_build_options *bo, uint32_t side)
+{
+    static dacvox_voxel sorted[MAX_VOXELS];
+    int32_t lo[3], hi[3];
+    dacvox_dag_builder *b = NULL;
+    dacvox_dag *dag = NULL;
+    size_t i, start;
+    int k;
+    for (k = 0; k < 3; k++) {
+        lo[k] = INT32_MAX;
+        hi[k] = INT32_MIN;
+    }
+    for (i = 0; i < m; i++) {
+        const int32_t c[3] = {cells[i].x, cells[i].y, cells[i].z};
+        for (k = 0; k < 3; k++) {
+            if (c[k] < lo[k]) lo[k] = c[k];
+            if (c[k] > hi[k]) hi[k] = c[k];
+        }
+    }
+    brick_side = side;
+    memcpy(brick_lo, lo, sizeof lo);
+    memcpy(sorted, cells, m * sizeof *cells);
+    qsort(sorted, m, sizeof *sorted, cmp_brick);
+    if (dacvox_dag_builder_create(lo, hi, side, bo, &b, NULL) != DACVOX_OK) abort();
+    for (start = 0; start < m; start = i) {
+        int32_t corner[3];
+        brick_corner(&sorted[start], corner);
+        for (i = start + 1; i < m && !cmp_brick(&sorted[start], &sorted[i]); i++) {
+        }
+        if (dacvox_dag_builder_add_sparse(b, corner[0], corner[1], corner[2], sorted + start, i - start, NULL) !=
+            DACVOX_OK)
+            abort();
+    }
+    if (dacvox_dag_builder_finish(b, &dag, NULL) != DACVOX_OK) abort();
+    dacvox_dag_builder_destroy(b);
+    return dag;
+}
+
 static void check(const dacvox_voxel *vox, size_t n, const dacvox_voxel *expect, size_t m, int geometry,
                   uint32_t leaf, uint8_t flags)
 {
@@ -77,6 +154,16 @@ static void check(const dacvox_voxel *vox, size_t n, const dacvox_voxel *expect,
     s = dacvox_blob_encode(dag, NULL, NULL, 0, &o, &w, &nw, NULL);
     dacvox_dag_destroy(dag);
     if (s != DACVOX_OK) abort();
+    if (m) {
+        /* the same cells through the brick builder over their bounding box: the same blob */
+        uint32_t *wb = NULL;
+        size_t nwb = 0;
+        dag = build_bricks(expect, m, &bo, leaf << ((flags >> 3) % 3));
+        if (dacvox_blob_encode(dag, NULL, NULL, 0, &o, &wb, &nwb, NULL) != DACVOX_OK) abort();
+        dacvox_dag_destroy(dag);
+        if (nwb != nw || memcmp(wb, w, nw * 4)) abort();
+        dacvox_free(NULL, wb);
+    }
     if (dacvox_blob_validate(w, nw, NULL) != DACVOX_OK) abort();
     if (dacvox_blob_decode_voxels(w, nw, NULL, &out, &count, NULL) != DACVOX_OK) abort();
     if (count != m) abort();
