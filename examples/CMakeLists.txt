@@ -45,7 +45,9 @@ if(_viewer_deps)
   target_link_libraries(dacvox_viewer PRIVATE dacvox_internal glfw PkgConfig::DACVOX_EPOXY PNG::PNG)
   target_compile_definitions(dacvox_viewer PRIVATE DACVOX_GLSL_FILE="${DACVOX_GLSL_FILE}")
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(dacvox_viewer PRIVATE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${DACVOX_WERROR}>:-Werror>)
+    target_compile_options(dacvox_viewer PRIVATE
+      $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${DACVOX_WERROR}>:-Werror>>
+      $<$<COMPILE_LANGUAGE:C>:${DACVOX_WARNINGS}>)
   endif()
 else()
   message(STATUS "dacvox: examples/viewer not built (needs GLFW 3, GLM, libepoxy, libpng)")

@@ -6,7 +6,10 @@
  *
  *     embed_c [scene.vox | scene.dacvox]      (none: a generated 32^3 sphere)
  *
- * Prints one summary line (the C++ twin embed.cpp prints the same one).
+ * Prints one summary line (the C++ twin embed.cpp prints the same one). Built by
+ * examples/embed/CMakeLists.txt (find_package), or with pkg-config alone:
+ *     cc -std=c99 embed.c $(pkg-config --cflags --libs dacvox) \
+ *        -DDACVOX_GLSL_DIR="\"$(pkg-config --variable=glsldir dacvox)\""
  */
 #include <dacvox/dacvox.h>
 
