@@ -12,7 +12,8 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(_dacvox MODULE src/module.cpp)
 target_link_libraries(_dacvox PRIVATE dacvox)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(_dacvox PRIVATE -Wall -Wextra -Wshadow $<$<BOOL:${DACVOX_WERROR}>:-Werror>)
+  target_compile_options(_dacvox PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                         $<$<BOOL:${DACVOX_WERROR}>:-Werror>)
 endif()
 
 if(SKBUILD)

@@ -48,3 +48,13 @@ def test_example_script(tmp_path):
     assert "bits/voxel" in r.stdout
     assert (tmp_path / "ex.dacvox").is_file()
     assert read_png_size(tmp_path / "ex.png") == (64, 40)
+
+
+def test_headers_and_glsl_are_shipped():
+    import dacvox
+
+    inc, glsl = dacvox.get_include(), dacvox.get_glsl_dir()
+    assert os.path.isfile(os.path.join(inc, "dacvox", "dacvox.h"))
+    assert os.path.isfile(os.path.join(glsl, "dacvox.glsl"))
+    header = open(os.path.join(inc, "dacvox", "dacvox.h"), encoding="utf-8").read()
+    assert '#define DACVOX_VERSION_STRING "%s"' % dacvox.__version__ in header
