@@ -8,7 +8,8 @@
  * 3. upload the blob as it is into one shader storage buffer;
  * 4. compile a compute shader = our head + glsl/dacvox.glsl + our main;
  * 5. dispatch one invocation per pixel and read the image back; write a PNG.
- * The shading is dacvox_render_rect's (default options), so the PNG matches `dacvox render`.
+ * The view is `dacvox render --orbit AZIMUTH`'s (elevation 20) and the shading dacvox_render_rect's
+ * (default options), so the PNG matches `dacvox render` of the same size.
  */
 #include <dacvox/dacvox.h>
 
@@ -202,7 +203,7 @@ int main(int argc, char **argv)
     /* 1. The blob, validated: the shader may then trust every word of it. */
     if (dacvox_blob_read_file(argv[1], NULL, &words, &num_words, &err) != DACVOX_OK) return fail(argv[1], &err);
     if (dacvox_blob_get_stats(words, num_words, &stats, &err) != DACVOX_OK ||
-        dacvox_camera_orbit(&cam, stats.bbox_min, stats.bbox_max, argc == 6 ? atof(argv[5]) : 30.0, 30.0, 1.0,
+        dacvox_camera_orbit(&cam, stats.bbox_min, stats.bbox_max, argc == 6 ? atof(argv[5]) : 30.0, 20.0, 1.0,
                             &err) != DACVOX_OK ||
         dacvox_camera_frame(&cam, &frame, &err) != DACVOX_OK || dacvox_traversal_init(&traversal, words, num_words, &err) != DACVOX_OK)
         return fail("camera", &err);

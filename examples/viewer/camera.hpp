@@ -11,7 +11,7 @@ namespace viewer {
 
 // Around the scene's box, as dacvox_camera_orbit (drag: azimuth/elevation, wheel: distance).
 struct orbit_camera {
-    double azimuth = 30.0, elevation = 30.0, distance = 1.0;
+    double azimuth = 30.0, elevation = 20.0, distance = 1.0; // `dacvox render`'s default view
 };
 
 // Free flight (WASD + QE, drag to look); yaw around z, pitch above the horizon, in degrees.

@@ -30,7 +30,7 @@ struct options {
     int width = 960, height = 720;
     bool vsync = true;
     long frames = 0;          // > 0: scripted
-    double orbit_deg = 30.0, orbit_elevation = 30.0, orbit_distance = 1.0; // --camera orbit:DEG[:ELEV[:DIST]]
+    double orbit_deg = 30.0, orbit_elevation = 20.0, orbit_distance = 1.0; // --camera orbit:DEG[:ELEV[:DIST]]
     std::string screenshot;
     bool baseline = false;    // start on the SVDAG32 baseline (as after B)
 };

@@ -4,7 +4,7 @@
 # the same with the SVDAG32 baseline (B) against the geometry-only CPU render; and a wrong
 # view must fail. Skipped (77) without xvfb-run or when no GL 4.3 context can be had.
 set -euo pipefail
-VIEWER="$1"; REF="$2"; WORK="$3"
+VIEWER="$1"; REF="$2"; WORK="$3"; CLI="${4:-}"   # CLI: the dacvox tool, optional
 command -v xvfb-run >/dev/null || { echo "no xvfb-run: skipped"; exit 77; }
 rm -rf "$WORK"; mkdir -p "$WORK"
 export MESA_SHADER_CACHE_DIR="$WORK/mesa-cache"
@@ -23,6 +23,10 @@ run() { # out.png azimuth [flags...]
 }
 run "$WORK/ours_30.png" 30
 "$REF" compare "$WORK/scene.vox" "$WORK/ours_30.png" 30 0.5
+if [ -n "$CLI" ]; then
+  "$CLI" render "$WORK/scene.vox" -o "$WORK/cli_30.png" --size 256x192 --orbit 30 --threads 1
+  "$REF" diff "$WORK/cli_30.png" "$WORK/ours_30.png" 0.5
+fi
 run "$WORK/svdag32_135.png" 135 --baseline
 "$REF" compare-grey "$WORK/scene.vox" "$WORK/svdag32_135.png" 135 0.5
 if "$REF" compare "$WORK/scene.vox" "$WORK/ours_30.png" 40 0.5; then
