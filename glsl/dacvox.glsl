@@ -234,9 +234,73 @@ void dacvox_load_levels()
     memoryBarrierShared();
     barrier();
 }
-#else
-#define DVT_LEVEL(k, f) dvt_level_source(k, f)
 #endif
+#endif
+
+/* What finding a node's children needs of its inner level k, loaded once per descent. */
+struct dvt_level {
+    dvt_uint k;
+    dvt_uint rank;   /* child-mask rank directory */
+    dvt_uint urank;  /* unique-mask rank directory */
+    dvt_uint unique; /* unique children (0: no unique-mask directory) */
+    dvt_uint first_unique; /* DV_BLOB_DIR_SHARED: index of the first unique entry below */
+    dvt_uint dac;    /* the shared children's DAC: level 0 */
+    dvt_uint wlo;    /* its widths, levels 0..3 and 4..7 */
+    dvt_uint whi;
+};
+DVT_TYPEDEF(dvt_level)
+
+#ifdef DACVOX_SVDAG32
+DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
+{
+    dvt_level l;
+    DVT_UNUSED(buf);
+    l.k = k;
+    l.rank = 0u;
+    l.urank = 0u;
+    l.unique = 0u;
+    l.first_unique = 0u;
+    l.dac = 0u;
+    l.wlo = 0u;
+    l.whi = 0u;
+    return l;
+}
+#elif defined(DACVOX_C) || defined(DACVOX_SHARED_LEVELS)
+/* from the table (C: filled once per blob; GLSL: shared memory) */
+DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
+{
+    dvt_level l;
+    l.k = k;
+    l.rank = DVT_LEVEL(k, DVT_L_RANK);
+    l.urank = DVT_LEVEL(k, DVT_L_URANK);
+    l.unique = DVT_LEVEL(k, DVT_L_UNIQUE);
+    l.first_unique = DVT_LEVEL(k, DVT_L_SHARED);
+    l.dac = DVT_LEVEL(k, DVT_L_DAC);
+    l.wlo = DVT_LEVEL(k, DVT_L_WIDTHS_LO);
+    l.whi = DVT_LEVEL(k, DVT_L_WIDTHS_HI);
+    return l;
+}
+/* Offset of DAC level d (1..7) of level l from its base. */
+#define DVT_DAC_LEVEL_OFFSET(l, d) DVT_LEVEL((l).k, DVT_L_DAC_LEVEL + (d) - 1u)
+#else
+/* straight from the directory record: reads at the same address in every invocation, which
+ * the GPU's caches serve */
+dvt_level dvt_level_get(uint k)
+{
+    dvt_level l;
+    uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) + k * DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
+    l.k = k;
+    l.rank = DVT_READ_HDR(rec + DV_BLOB_DIR_RANK_BASE);
+    l.urank = DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE_RANK_BASE);
+    l.unique = DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE);
+    l.first_unique = DVT_READ_HDR(rec + DV_BLOB_DIR_SHARED);
+    l.dac = DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_BASE);
+    l.wlo = DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_LO);
+    l.whi = DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_HI);
+    return l;
+}
+/* the DAC's level table lies backwards before its base */
+#define DVT_DAC_LEVEL_OFFSET(l, d) DVT_READ_HDR((l).dac - 3u - (d))
 #endif
 
 /* ================================ blob readers ================================= */
@@ -282,13 +346,13 @@ DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
     return 0u;
 }
 
-/* Value i of inner level k's DAC of shared children (libdacvox/dac.h: 128-entry blocks
+/* Value i of a level's DAC of shared children (libdacvox/dac.h: 128-entry blocks
  * [Q0][C0][Q1][C1][R][C2][Q2][C3][Q3] on every level but the last, a packed array on the last). */
-DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_uint k, dvt_uint i)
+DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
 {
-    dvt_uint base = DVT_LEVEL(k, DVT_L_DAC);
-    dvt_uint wlo = DVT_LEVEL(k, DVT_L_WIDTHS_LO);
-    dvt_uint whi = DVT_LEVEL(k, DVT_L_WIDTHS_HI);
+    dvt_uint base = lv.dac;
+    dvt_uint wlo = lv.wlo;
+    dvt_uint whi = lv.whi;
     dvt_uint value = 0u;
     dvt_uint shift = 0u;
     dvt_uint p = i;
@@ -297,7 +361,7 @@ DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_uint k, dvt_uint i)
     for (dvt_uint l = 0u; l < 8u && b != 0u; l++) {
         dvt_uint next_b = dvt_dac_width(wlo, whi, l + 1u);
         dvt_uint e = p & 31u; /* entry within its quarter */
-        if (l > 0u) level_base = base + DVT_LEVEL(k, DVT_L_DAC_LEVEL + l - 1u);
+        if (l > 0u) level_base = base + DVT_DAC_LEVEL_OFFSET(lv, l);
         if (next_b == 0u) {
             value = value | (dvt_read_field(DVT_BUF_ARG level_base + (p >> 5) * b + ((e * b) >> 5), (e * b) & 31u, b) << shift);
             break;
@@ -358,22 +422,22 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
 }
 
 /* Node at word v: one read (the header word holds the mask). */
-DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_uint k, dvt_uint v)
+DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
-    DVT_UNUSED(k);
+    DVT_UNUSED(lv);
     n.mask = DVT_READ(v) & 0xFFu;
     n.a = v;
     n.b = 0u;
     return n;
 }
 
-DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_scene s) { return dvt_fetch_node(DVT_BUF_ARG 0u, s.root); }
+DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s) { return dvt_fetch_node(DVT_BUF_ARG lv, s.root); }
 
 /* Child c's word: the pointer after the header, one read. */
-DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_uint k, dvt_node n, dvt_uint c)
+DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 {
-    DVT_UNUSED(k);
+    DVT_UNUSED(lv);
     return DVT_READ(n.a + 1u + DVT_POPCOUNT(n.mask & ((1u << c) - 1u)));
 }
 
@@ -416,38 +480,38 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     return s;
 }
 
-/* Node v of inner level k: its child mask and rank base (two reads), and where the level has
+/* Node v of its level: its child mask and rank base (two reads), and where the level has
  * unique children its unique mask and unique rank base (two more). */
-DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_uint k, dvt_uint v)
+DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
-    dvt_rank r = dvt_rank_get(DVT_BUF_ARG DVT_LEVEL(k, DVT_L_RANK), v);
+    dvt_rank r = dvt_rank_get(DVT_BUF_ARG lv.rank, v);
     n.mask = r.mask;
     n.a = r.base;
     n.b = 0u;
-    if (DVT_LEVEL(k, DVT_L_UNIQUE) != 0u) {
-        dvt_rank u = dvt_rank_get(DVT_BUF_ARG DVT_LEVEL(k, DVT_L_URANK), v);
+    if (lv.unique != 0u) {
+        dvt_rank u = dvt_rank_get(DVT_BUF_ARG lv.urank, v);
         n.mask = n.mask | (u.mask << 8);
         n.b = u.base;
     }
     return n;
 }
 
-DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_scene s)
+DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
 {
     DVT_UNUSED(s);
-    return dvt_fetch_node(DVT_BUF_ARG 0u, 0u);
+    return dvt_fetch_node(DVT_BUF_ARG lv, 0u);
 }
 
-/* Entry of the level below that child c (bit c of the mask set) of node n of level k is: a
+/* Entry of the level below that child c (bit c of the mask set) of node n of level lv is: a
  * unique child is SHARED + its unique rank (no read), a shared one a DAC value. */
-DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_uint k, dvt_node n, dvt_uint c)
+DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 {
     dvt_uint below = (1u << c) - 1u;
     dvt_uint umask = n.mask >> 8;
     dvt_uint urank = n.b + DVT_POPCOUNT(umask & below);
-    if (((umask >> c) & 1u) != 0u) return DVT_LEVEL(k, DVT_L_SHARED) + urank;
-    return dvt_dac_get(DVT_BUF_ARG k, n.a + DVT_POPCOUNT(n.mask & 0xFFu & below) - urank);
+    if (((umask >> c) & 1u) != 0u) return lv.first_unique + urank;
+    return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT(n.mask & 0xFFu & below) - urank);
 }
 
 /* Leaf v (with inline masks: the mask itself) into registers. */
@@ -621,6 +685,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_uint kp, bp;
     dvt_uvec3 p;
     dvt_node n;
+    dvt_level lv;
     dvt_leaf f;
     dvt_uint stack_mask[DVT_MAX_INNER];
     dvt_uint stack_a[DVT_MAX_INNER];
@@ -666,7 +731,8 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 
     mm = ax.neg | (ay.neg << 1) | (az.neg << 2);
     lm = (1u << s.leaf_log2) - 1u;
-    n = dvt_root(DVT_BUF_ARG s);
+    lv = dvt_level_get(DVT_BUF_ARG 0u);
+    n = dvt_root(DVT_BUF_ARG lv, s);
     stack_mask[0] = n.mask;
     stack_a[0] = n.a;
     stack_b[0] = n.b;
@@ -717,9 +783,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 n.mask = stack_mask[dp];
                 n.a = stack_a[dp];
                 n.b = stack_b[dp];
-                v = dvt_child(DVT_BUF_ARG dp, n, co);
+                if (lv.k != dp) lv = dvt_level_get(DVT_BUF_ARG dp); /* a straight descent keeps it */
+                v = dvt_child(DVT_BUF_ARG lv, n, co);
                 if (dp + 1u < s.inner) {
-                    n = dvt_fetch_node(DVT_BUF_ARG dp + 1u, v);
+                    lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
+                    n = dvt_fetch_node(DVT_BUF_ARG lv, v);
                     stack_mask[dp + 1u] = n.mask;
                     stack_a[dp + 1u] = n.a;
                     stack_b[dp + 1u] = n.b;
@@ -772,6 +840,7 @@ DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
     dvt_scene s = dvt_read_scene(DVT_BUF_ONLY_ARG);
     dvt_uvec3 r, u;
     dvt_node n;
+    dvt_level lv;
     dvt_leaf f;
     dvt_uint v = 0u;
     dvt_uint lm;
@@ -782,13 +851,17 @@ DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
     r.x = DVT_U(cell.x - s.org.x);
     r.y = DVT_U(cell.y - s.org.y);
     r.z = DVT_U(cell.z - s.org.z);
-    n = dvt_root(DVT_BUF_ARG s);
+    lv = dvt_level_get(DVT_BUF_ARG 0u);
+    n = dvt_root(DVT_BUF_ARG lv, s);
     for (dvt_uint k = 0u; k < s.inner; k++) {
         dvt_uint bit = s.levels - 1u - k;
         dvt_uint c = ((r.x >> bit) & 1u) | (((r.y >> bit) & 1u) << 1) | (((r.z >> bit) & 1u) << 2);
         if (((n.mask >> c) & 1u) == 0u) return 0u;
-        v = dvt_child(DVT_BUF_ARG k, n, c);
-        if (k + 1u < s.inner) n = dvt_fetch_node(DVT_BUF_ARG k + 1u, v);
+        v = dvt_child(DVT_BUF_ARG lv, n, c);
+        if (k + 1u < s.inner) {
+            lv = dvt_level_get(DVT_BUF_ARG k + 1u);
+            n = dvt_fetch_node(DVT_BUF_ARG lv, v);
+        }
     }
     f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
     lm = (1u << s.leaf_log2) - 1u;

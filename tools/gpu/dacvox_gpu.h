@@ -86,7 +86,8 @@ dacvox_status dacvox_gpu_buffer_read(dacvox_gpu_buffer *buffer, size_t offset, v
 
 /* Binds buffers[i] to shader storage binding i (NULL entries are skipped) and dispatches
  * groups_x * groups_y * groups_z work groups. seconds (may be NULL): the GPU time of the
- * dispatch (a GL_TIME_ELAPSED query; waits for it). */
+ * dispatch from a GL_TIME_ELAPSED query or, on Mesa's software renderers (whose timer does not
+ * time compute work), the wall time from a glFinish before to one after; it waits for the work. */
 dacvox_status dacvox_gpu_dispatch(dacvox_gpu_program *program, dacvox_gpu_buffer *const *buffers, size_t count,
                                   uint32_t groups_x, uint32_t groups_y, uint32_t groups_z, double *seconds,
                                   dacvox_error *err);

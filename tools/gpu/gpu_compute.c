@@ -1,8 +1,17 @@
 /* Compute programs, uniforms, shader storage buffers and timed dispatches. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "gpu_internal.h"
 
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+
+static double wall_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* The first line of a driver log, for the one-line error message. */
 static void first_line(const char *log, char *line, size_t size)
@@ -220,6 +229,7 @@ dacvox_status dacvox_gpu_dispatch(dacvox_gpu_program *program, dacvox_gpu_buffer
     dacvox_gpu *gpu;
     dv_gl *gl;
     GLuint query = 0;
+    double wall = 0.0;
     size_t i;
     if (!program || (count && !buffers))
         return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "NULL argument");
@@ -234,6 +244,8 @@ dacvox_status dacvox_gpu_dispatch(dacvox_gpu_program *program, dacvox_gpu_buffer
     for (i = 0; i < count; i++)
         if (buffers[i]) gl->BindBufferBase(GL_SHADER_STORAGE_BUFFER, (GLuint)i, buffers[i]->id);
     if (seconds) {
+        gl->Finish(); /* earlier work stays out of the wall time */
+        wall = wall_seconds();
         gl->GenQueries(1, &query);
         gl->BeginQuery(GL_TIME_ELAPSED, query);
     }
@@ -242,9 +254,12 @@ dacvox_status dacvox_gpu_dispatch(dacvox_gpu_program *program, dacvox_gpu_buffer
     if (seconds) {
         GLuint64 ns = 0;
         gl->EndQuery(GL_TIME_ELAPSED);
+        gl->Finish();
+        wall = wall_seconds() - wall;
         gl->GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
         gl->DeleteQueries(1, &query);
-        *seconds = (double)ns * 1e-9;
+        /* Mesa's software renderers do not time compute work (llvmpipe answers 1 ns) */
+        *seconds = gpu->software_timer ? wall : (double)ns * 1e-9;
     }
     gl->UseProgram(0);
     return dv_gpu_check(gpu, "dispatch", err);

@@ -112,6 +112,7 @@ static int finish_context(dacvox_gpu *gpu, char *why, size_t why_size)
     GLint major = 0, minor = 0, v = 0;
     GLint64 size = 0;
     unsigned i;
+    const char *renderer;
     if (!load_gl(gl, gpu->platform.get_proc, why, why_size)) return 0;
     gl->GetIntegerv(GL_MAJOR_VERSION, &major);
     gl->GetIntegerv(GL_MINOR_VERSION, &minor);
@@ -125,8 +126,11 @@ static int finish_context(dacvox_gpu *gpu, char *why, size_t why_size)
         gl->GetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, i, &v);
         gpu->max_groups[i] = v > 0 ? (uint32_t)v : 0;
     }
-    snprintf(gpu->description, sizeof gpu->description, "%s: %s, %s", gpu->platform.name,
-             (const char *)gl->GetString(GL_RENDERER), (const char *)gl->GetString(GL_VERSION));
+    renderer = (const char *)gl->GetString(GL_RENDERER);
+    if (!renderer) renderer = "?";
+    gpu->software_timer = strstr(renderer, "llvmpipe") || strstr(renderer, "softpipe") || strstr(renderer, "swrast");
+    snprintf(gpu->description, sizeof gpu->description, "%s: %s, %s", gpu->platform.name, renderer,
+             (const char *)gl->GetString(GL_VERSION));
     return dv_gpu_check(gpu, "context", NULL) == DACVOX_OK;
 }
 

@@ -56,6 +56,7 @@ struct dacvox_gpu {
     char description[256];
     uint64_t max_buffer_bytes;
     uint32_t max_groups[3];
+    int software_timer; /* a software renderer, whose timer queries do not time compute work */
 };
 
 struct dacvox_gpu_program {
