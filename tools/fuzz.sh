@@ -43,7 +43,7 @@ run_one() {  # run_one TARGET: fuzz for the whole time (restarting after a findi
     nice -n "${FUZZ_NICE:-19}" "$BUILD/tests/fuzz/fuzz_$t" "$work" "$ROOT/tests/fuzz/corpus/$(corpus_dir "$t")" \
       -max_total_time="$left" -rss_limit_mb=2048 -timeout=25 -print_final_stats=1 \
       -artifact_prefix="$found/" ${FUZZ_ARGS:-} >>"$log" 2>&1 || true
-    local e; e=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+    local e; e=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
     execs=$((execs + ${e:-0}))
     echo "stat::number_of_executed_units: 0" >>"$log"  # so a run that dies early adds nothing twice
     # libFuzzer stops at a finding: go on with what is left of the time
