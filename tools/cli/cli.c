@@ -28,7 +28,8 @@ static const cli_command commands[] = {
      "trace FILE [--baseline svdag32] < RAYS     stdin 'ox oy oz dx dy dz' -> '1 t x y z c nx ny nz' or '0'"},
     {"render", cli_cmd_render,
      "render FILE -o OUT.png [--size WxH] [--eye x,y,z --target x,y,z [--up x,y,z]] [--fov DEG]\n"
-     "                  [--orbit DEG] [--elevation DEG] [--shadows] [--gpu] [--threads N] [--baseline svdag32]"},
+     "                  [--orbit DEG] [--elevation DEG] [--distance X] [--shadows] [--gpu] [--threads N]\n"
+     "                  [--baseline svdag32]"},
     {"bench", cli_cmd_bench,
      "bench SCENE... [--size WxH] [--frames N] [--warmup N] [--paths orbit,approach,random]\n"
      "                  [--rays primary,shadow] [--cpu 1,2|none] [--gpu] [--no-baseline] [--seed S]\n"

@@ -14,7 +14,11 @@ typedef enum bench_path { PATH_ORBIT = 0, PATH_APPROACH = 1, PATH_RANDOM = 2, PA
 static const char *const path_names[PATH_COUNT] = {"orbit", "approach", "random"};
 
 #define BENCH_ELEVATION 20.0
-#define BENCH_APPROACH_FAR 4.0  /* distance scales: 1 = bounding sphere over half the view */
+/* Camera distance, as dacvox_camera_orbit's scale (1: the bounding sphere spans half the view
+ * height). 0.25 frames a model as the reference SVDAG32 measurement did: about half of a sphere
+ * scene's rays hit it, nearly all of a Menger sponge's (the box covers the view). */
+#define BENCH_DISTANCE 0.25
+#define BENCH_APPROACH_FAR 4.0  /* approach path: from 4x to 0.5x that distance */
 #define BENCH_APPROACH_NEAR 0.5
 #define BENCH_MAX_THREAD_COUNTS 8
 #define BENCH_MAX_SCENES 64
@@ -28,7 +32,7 @@ typedef struct bench_args {
     int thread_counts;
     int gpu, baseline;
     unsigned long long seed;
-    double distance;        /* scale of every path's camera distance (1: bounding sphere over half the view) */
+    double distance;        /* scale of every path's camera distance (BENCH_DISTANCE by default) */
     const char *csv, *json;
     cli_scene_request req;
     const char *scenes[BENCH_MAX_SCENES];
@@ -148,7 +152,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     a->thread_counts = 2;
     a->baseline = 1;
     a->seed = 1;
-    a->distance = 1.0;
+    a->distance = BENCH_DISTANCE;
     for (i = 1; i < argc; i++) {
         const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(s, "--size")) {

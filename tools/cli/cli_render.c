@@ -8,6 +8,9 @@
 #define CLI_RENDER_DEFAULT_H 600u
 #define CLI_RENDER_DEFAULT_ORBIT 30.0
 #define CLI_RENDER_DEFAULT_ELEVATION 20.0
+/* Orbit distance scale (dacvox_camera_orbit): the bounding sphere spans the view height, so the
+ * model itself fills about half the picture. */
+#define CLI_RENDER_DEFAULT_DISTANCE 0.5
 
 int cli_parse_vec3(const char *s, double out[3])
 {
@@ -48,7 +51,7 @@ typedef struct render_args {
     const char *path, *out;
     uint32_t width, height;
     int have_eye, have_target, have_up, have_orbit, have_fov;
-    double eye[3], target[3], up[3], fov, orbit, elevation;
+    double eye[3], target[3], up[3], fov, orbit, elevation, distance;
     int shadows, gpu;
     long long threads;
     cli_structure which;
@@ -64,6 +67,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
     a->fov = DACVOX_CAMERA_DEFAULT_FOV;
     a->orbit = CLI_RENDER_DEFAULT_ORBIT;
     a->elevation = CLI_RENDER_DEFAULT_ELEVATION;
+    a->distance = CLI_RENDER_DEFAULT_DISTANCE;
     a->up[2] = 1.0;
     a->threads = (long long)cli_cpu_count();
     for (i = 1; i < argc; i++) {
@@ -96,6 +100,10 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
         } else if (!strcmp(s, "--elevation")) {
             if (!cli_parse_double(v, &a->elevation) || a->elevation < -89.0 || a->elevation > 89.0)
                 return cli_fail(ctx, "render: --elevation needs degrees in [-89, 89]");
+            i++;
+        } else if (!strcmp(s, "--distance")) {
+            if (!cli_parse_double(v, &a->distance) || !(a->distance >= 0.01 && a->distance <= 1000.0))
+                return cli_fail(ctx, "render: --distance needs a scale in [0.01, 1000]");
             i++;
         } else if (!strcmp(s, "--threads")) {
             if (!cli_parse_i64(v, 1, 1024, &a->threads)) return cli_fail(ctx, "render: --threads needs 1..1024");
@@ -136,7 +144,7 @@ static int make_camera(cli_ctx *ctx, const render_args *a, const cli_scene *s, d
         memcpy(cam->up, a->up, sizeof cam->up);
         st = dacvox_camera_frame(cam, &f, &e);
     } else {
-        st = dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, a->orbit, a->elevation, 1.0, &e);
+        st = dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, a->orbit, a->elevation, a->distance, &e);
     }
     if (st != DACVOX_OK) return cli_fail_status(ctx, "render: camera", st, &e);
     return 0;
