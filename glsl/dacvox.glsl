@@ -31,8 +31,9 @@
 /* ================================ language bridge ================================ */
 #ifdef DACVOX_C
 /* C99: libdacvox/traverse_shared.h has defined dvt_buf, DVT_READ, DVT_READ_HDR, DVT_STEP,
- * DVT_LEVEL, the vector structs, dvt_popcount and DVT_AS_INT before including this file. */
-#define DVT_FN static inline
+ * DVT_LEVEL, the vector structs, dvt_popcount(8), DVT_AS_INT and DVT_C_INLINE before including
+ * this file. */
+#define DVT_FN DVT_C_INLINE
 #define DVT_BUF_PARAM dvt_buf *buf,
 #define DVT_BUF_ONLY_PARAM dvt_buf *buf
 #define DVT_BUF_ARG buf,
@@ -46,6 +47,7 @@
 #define DVT_I(x) ((int32_t)(x))
 #define DVT_F(x) ((float)(x))
 #define DVT_POPCOUNT(x) dvt_popcount(x)
+#define DVT_POPCOUNT8(x) dvt_popcount8(x)
 #define DVT_FLOOR(x) floorf(x)
 #define DVT_ABS(x) fabsf(x)
 #define DVT_INF ((float)INFINITY)
@@ -69,6 +71,7 @@
 #define DVT_F(x) float(x)
 #define DVT_AS_INT(x) int(x)
 #define DVT_POPCOUNT(x) uint(bitCount(x))
+#define DVT_POPCOUNT8(x) uint(bitCount(x))
 #define DVT_FLOOR(x) floor(x)
 #define DVT_ABS(x) abs(x)
 #define DVT_INF uintBitsToFloat(0x7F800000u)
@@ -438,7 +441,7 @@ DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s) { return dvt_f
 DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 {
     DVT_UNUSED(lv);
-    return DVT_READ(n.a + 1u + DVT_POPCOUNT(n.mask & ((1u << c) - 1u)));
+    return DVT_READ(n.a + 1u + DVT_POPCOUNT8(n.mask & ((1u << c) - 1u)));
 }
 
 /* The 4^3 leaf at word v: two reads. */
@@ -509,9 +512,9 @@ DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 {
     dvt_uint below = (1u << c) - 1u;
     dvt_uint umask = n.mask >> 8;
-    dvt_uint urank = n.b + DVT_POPCOUNT(umask & below);
+    dvt_uint urank = n.b + DVT_POPCOUNT8(umask & below);
     if (((umask >> c) & 1u) != 0u) return lv.first_unique + urank;
-    return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT(n.mask & 0xFFu & below) - urank);
+    return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below) - urank);
 }
 
 /* Leaf v (with inline masks: the mask itself) into registers. */

@@ -39,6 +39,20 @@ static inline uint32_t dvt_popcount(uint32_t v)
 #endif
 }
 
+/* Set bits of an 8-bit value (a child mask): four operations. */
+static inline uint32_t dvt_popcount8(uint32_t v)
+{
+    return (((v * 0x08040201u) >> 3) & 0x11111111u) * 0x11111111u >> 28;
+}
+
+/* The shared functions are small and called from one loop: inlined, the compiler keeps the
+ * per-level and per-node structs in registers. */
+#if defined(__GNUC__)
+#define DVT_C_INLINE static inline __attribute__((always_inline))
+#else
+#define DVT_C_INLINE static inline
+#endif
+
 /* A header word as the int32 it stores, without implementation-defined conversions. */
 static inline int32_t dvt_as_int(uint32_t v) { return v <= 0x7FFFFFFFu ? (int32_t)v : -(int32_t)(~v) - 1; }
 #define DVT_AS_INT(v) dvt_as_int(v)
