@@ -63,7 +63,7 @@ typedef struct dacvox_vox_options {
     /* scene-graph nodes, default 1<<20; applies to the node chunks and to the node visits
      * of the flattening walk (a shared subtree counts once per parent) */
     uint32_t max_nodes;
-    uint32_t max_depth;                 /* nodes on one root-to-shape path, default 4096 */
+    uint32_t max_depth;                 /* nTRN/nGRP nodes above a shape on one path, default 4096 */
 } dacvox_vox_options;
 
 /* Fills every field with its default (struct_size included). */
