@@ -692,7 +692,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_leaf f;
     dvt_uint stack_mask[DVT_MAX_INNER];
     dvt_uint stack_a[DVT_MAX_INNER];
-    dvt_uint stack_b[DVT_MAX_INNER];
+#ifndef DACVOX_SVDAG32
+    dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
+#endif
 
     if (s.inner == 0u) return r;
     /* crossings at t = +inf (still axes, overflow) never happen; a NaN t_max is no limit */
@@ -738,7 +740,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     n = dvt_root(DVT_BUF_ARG lv, s);
     stack_mask[0] = n.mask;
     stack_a[0] = n.a;
+#ifndef DACVOX_SVDAG32
     stack_b[0] = n.b;
+#endif
     f.lo = 0u;
     f.hi = 0u;
     f.c0 = 0u;
@@ -785,7 +789,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 dvt_uint v;
                 n.mask = stack_mask[dp];
                 n.a = stack_a[dp];
+#ifndef DACVOX_SVDAG32
                 n.b = stack_b[dp];
+#endif
                 if (lv.k != dp) lv = dvt_level_get(DVT_BUF_ARG dp); /* a straight descent keeps it */
                 v = dvt_child(DVT_BUF_ARG lv, n, co);
                 if (dp + 1u < s.inner) {
@@ -793,7 +799,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                     n = dvt_fetch_node(DVT_BUF_ARG lv, v);
                     stack_mask[dp + 1u] = n.mask;
                     stack_a[dp + 1u] = n.a;
+#ifndef DACVOX_SVDAG32
                     stack_b[dp + 1u] = n.b;
+#endif
                 } else {
                     f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
                 }
