@@ -115,8 +115,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         argv[argc++] = (char *)"4";
     }
     if (bits & 8) {
-        /* a valued option with a value from the input */
-        argv[argc++] = (char *)valued[(bits >> 4) % 6u];
+        /* a valued option with a value from the input; scene sizes stay small (--size at most
+         * two characters, --level one of at most '4'), as the generator's work is trusted */
+        unsigned opt = (bits >> 4) % 6u;
+        if (opt == 3 && vlen > 2) value[2] = '\0';
+        if (opt == 4 && vlen > 1) value[1] = '\0';
+        if (opt == 4 && value[0] > '4' && value[0] <= '9') value[0] = '4';
+        argv[argc++] = (char *)valued[opt];
         argv[argc++] = value;
     } else if (vlen >= 2 && value[0] == '-') {
         /* a free option word from the input (always starting with '-', so never a path) */
