@@ -128,13 +128,14 @@ dacvox_status cli_gpu_open(cli_gpu **out, dacvox_error *err)
 
 const char *cli_gpu_renderer(const cli_gpu *gpu) { return gpu->describe; }
 
-/* Blob programs keep the level descriptors in shared memory unless DACVOX_GPU_GLOBAL_LEVELS is
- * set (to compare the two on a card). */
+/* Blob programs read the per-level descriptors from the blob (the GPU's caches keep them) unless
+ * DACVOX_GPU_SHARED_LEVELS is set, which copies them into shared memory per work group first:
+ * on an H200 that ran 1.3x to 2.4x slower (docs/PERFORMANCE.md). */
 static dacvox_status program_for(cli_gpu *g, cli_structure which, dacvox_error *err)
 {
     const char *defines = which == CLI_SVDAG32 ? "#define DACVOX_SVDAG32 1\n"
-                          : getenv("DACVOX_GPU_GLOBAL_LEVELS") ? ""
-                                                                : "#define DACVOX_SHARED_LEVELS 1\n";
+                          : getenv("DACVOX_GPU_SHARED_LEVELS") ? "#define DACVOX_SHARED_LEVELS 1\n"
+                                                                : "";
     const char *sources[4];
     if (g->program[which]) return DACVOX_OK;
     sources[0] = SHADER_HEAD;
