@@ -157,15 +157,21 @@ struct dvt_scene {
 };
 DVT_TYPEDEF(dvt_scene)
 
-/* An inner node: its child mask (bits 0..7; a blob's unique-child mask in bits 8..15) and the
- * two numbers its children are found from (blob: child-mask and unique-mask rank bases;
- * SVDAG32: the node's word). */
+/* An inner node: its child mask (bits 0..7), and the two numbers its children are found from.
+ * It is read in two steps: dvt_fetch_node reads what the occupancy tests need, dvt_ready_node
+ * the rest, only once the ray enters one of its children (a third of the nodes a ray visits
+ * it leaves through empty children only).
+ *   blob, fetched: a = node index, b = its rank-directory mask word;
+ *   blob, ready:   a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask;
+ *   SVDAG32:       a = the node's word, ready at once. */
 struct dvt_node {
     dvt_uint mask;
     dvt_uint a;
     dvt_uint b;
 };
 DVT_TYPEDEF(dvt_node)
+
+#define DVT_NODE_READY 0x10000u /* in dvt_node.mask: a and b are the ready numbers */
 
 /* A leaf in registers: occupancy bits (lo, hi: cell x + s*y + s*s*z, s = 2 or 4) and, for
  * colour 2^3 leaves, the 8 palette bytes (c0, c1); for colour 4^3 leaves c0 is the leaf index. */
@@ -429,9 +435,16 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
     DVT_UNUSED(lv);
-    n.mask = DVT_READ(v) & 0xFFu;
+    n.mask = (DVT_READ(v) & 0xFFu) | DVT_NODE_READY;
     n.a = v;
     n.b = 0u;
+    return n;
+}
+
+DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
+{
+    DVT_UNUSED(buf);
+    DVT_UNUSED(lv);
     return n;
 }
 
@@ -483,21 +496,40 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     return s;
 }
 
-/* Node v of its level: its child mask and rank base (two reads), and where the level has
- * unique children its unique mask and unique rank base (two more). */
+/* Node v of its level, for the occupancy tests: its rank-directory mask word (one read). */
 DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
-    dvt_rank r = dvt_rank_get(DVT_BUF_ARG lv.rank, v);
-    n.mask = r.mask;
-    n.a = r.base;
-    n.b = 0u;
-    if (lv.unique != 0u) {
-        dvt_rank u = dvt_rank_get(DVT_BUF_ARG lv.urank, v);
-        n.mask = n.mask | (u.mask << 8);
-        n.b = u.base;
-    }
+    dvt_uint group = v / 45u;
+    dvt_uint slot = v - group * 45u;
+    dvt_uint q = slot / 3u;
+    n.b = DVT_READ(lv.rank + group * 16u + 1u + q);
+    n.mask = (n.b >> (8u * (slot - q * 3u))) & 0xFFu;
+    n.a = v;
     return n;
+}
+
+/* The rest, before a child is entered: the rank base from the group's anchor (one read, the
+ * mask word's line) and, where the level has unique children, the unique mask and base (two). */
+DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
+{
+    dvt_node r;
+    dvt_uint group = n.a / 45u;
+    dvt_uint slot = n.a - group * 45u;
+    dvt_uint q = slot / 3u;
+    dvt_uint shift = 8u * (slot - q * 3u);
+    dvt_uint anchor = DVT_READ(lv.rank + group * 16u);
+    dvt_uint relative = n.b >> 24;
+    dvt_uint before = DVT_POPCOUNT(n.b & ((1u << shift) - 1u));
+    r.mask = n.mask | DVT_NODE_READY;
+    r.a = q < 7u ? anchor - relative + before : anchor + relative + before;
+    r.b = 0u;
+    if (lv.unique != 0u) {
+        dvt_rank u = dvt_rank_get(DVT_BUF_ARG lv.urank, n.a);
+        r.mask = r.mask | (u.mask << 8);
+        r.b = u.base;
+    }
+    return r;
 }
 
 DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
@@ -511,7 +543,7 @@ DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
 DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 {
     dvt_uint below = (1u << c) - 1u;
-    dvt_uint umask = n.mask >> 8;
+    dvt_uint umask = (n.mask >> 8) & 0xFFu;
     dvt_uint urank = n.b + DVT_POPCOUNT8(umask & below);
     if (((umask >> c) & 1u) != 0u) return lv.first_unique + urank;
     return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below) - urank);
@@ -793,6 +825,14 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 n.b = stack_b[dp];
 #endif
                 if (lv.k != dp) lv = dvt_level_get(DVT_BUF_ARG dp); /* a straight descent keeps it */
+                if ((n.mask & DVT_NODE_READY) == 0u) {
+                    n = dvt_ready_node(DVT_BUF_ARG lv, n);
+                    stack_mask[dp] = n.mask;
+                    stack_a[dp] = n.a;
+#ifndef DACVOX_SVDAG32
+                    stack_b[dp] = n.b;
+#endif
+                }
                 v = dvt_child(DVT_BUF_ARG lv, n, co);
                 if (dp + 1u < s.inner) {
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
@@ -868,7 +908,7 @@ DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
         dvt_uint bit = s.levels - 1u - k;
         dvt_uint c = ((r.x >> bit) & 1u) | (((r.y >> bit) & 1u) << 1) | (((r.z >> bit) & 1u) << 2);
         if (((n.mask >> c) & 1u) == 0u) return 0u;
-        v = dvt_child(DVT_BUF_ARG lv, n, c);
+        v = dvt_child(DVT_BUF_ARG lv, dvt_ready_node(DVT_BUF_ARG lv, n), c);
         if (k + 1u < s.inner) {
             lv = dvt_level_get(DVT_BUF_ARG k + 1u);
             n = dvt_fetch_node(DVT_BUF_ARG lv, v);
