@@ -19,7 +19,7 @@ for az in 30 135; do
   [ $rc -eq 0 ]
   "$REF" compare "$WORK/scene.dacvox" "$WORK/headless_$az.png" "$az" 0.5 "$WORK/cpu_$az.png"
   if [ -n "$CLI" ]; then
-    "$CLI" render "$WORK/scene.dacvox" -o "$WORK/cli_$az.png" --size 256x192 --orbit "$az" --threads 1
+    "$CLI" render "$WORK/scene.dacvox" -o "$WORK/cli_$az.png" --size 256x192 --orbit "$az" --distance 1 --threads 1
     "$REF" diff "$WORK/cli_$az.png" "$WORK/headless_$az.png" 0.5
   fi
 done

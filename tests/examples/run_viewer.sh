@@ -24,7 +24,7 @@ run() { # out.png azimuth [flags...]
 run "$WORK/ours_30.png" 30
 "$REF" compare "$WORK/scene.vox" "$WORK/ours_30.png" 30 0.5
 if [ -n "$CLI" ]; then
-  "$CLI" render "$WORK/scene.vox" -o "$WORK/cli_30.png" --size 256x192 --orbit 30 --threads 1
+  "$CLI" render "$WORK/scene.vox" -o "$WORK/cli_30.png" --size 256x192 --orbit 30 --distance 1 --threads 1
   "$REF" diff "$WORK/cli_30.png" "$WORK/ours_30.png" 0.5
 fi
 run "$WORK/svdag32_135.png" 135 --baseline
