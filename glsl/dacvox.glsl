@@ -159,7 +159,7 @@ DVT_TYPEDEF(dvt_scene)
 
 /* An inner node: its child mask (bits 0..7), and the two numbers its children are found from.
  * It is read in two steps: dvt_fetch_node reads what the occupancy tests need, dvt_ready_node
- * the rest, only once the ray enters one of its children (a third of the nodes a ray visits
+ * the rest, only once the ray enters one of its children (up to a third of the nodes a ray visits
  * it leaves through empty children only).
  *   blob, fetched: a = node index, b = its rank-directory mask word;
  *   blob, ready:   a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask;
