@@ -112,7 +112,7 @@ static dacvox_status location(dacvox_gpu_program *program, const char *name, GLi
 
 dacvox_status dacvox_gpu_set_uint(dacvox_gpu_program *program, const char *name, uint32_t value, dacvox_error *err)
 {
-    GLint loc;
+    GLint loc = -1;
     dacvox_status st = location(program, name, &loc, err);
     if (st != DACVOX_OK) return st;
     program->gpu->gl.ProgramUniform1ui(program->id, loc, value);
@@ -121,7 +121,7 @@ dacvox_status dacvox_gpu_set_uint(dacvox_gpu_program *program, const char *name,
 
 dacvox_status dacvox_gpu_set_int(dacvox_gpu_program *program, const char *name, int32_t value, dacvox_error *err)
 {
-    GLint loc;
+    GLint loc = -1;
     dacvox_status st = location(program, name, &loc, err);
     if (st != DACVOX_OK) return st;
     program->gpu->gl.ProgramUniform1i(program->id, loc, value);
@@ -131,7 +131,7 @@ dacvox_status dacvox_gpu_set_int(dacvox_gpu_program *program, const char *name, 
 dacvox_status dacvox_gpu_set_floats(dacvox_gpu_program *program, const char *name, const float *values,
                                     unsigned count, dacvox_error *err)
 {
-    GLint loc;
+    GLint loc = -1;
     dv_gl *gl;
     dacvox_status st;
     if (!values || count < 1 || count > 4) return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "1 to 4 floats");

@@ -28,14 +28,20 @@ static int has_extension(const char *list, const char *ext)
     return 0;
 }
 
-static void egl_close(dv_gpu_platform *p)
+/* Releases the EGL objects of s (not s itself). */
+static void egl_release(egl_state *s)
 {
-    egl_state *s = (egl_state *)p->state;
-    if (!s) return;
     eglMakeCurrent(s->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (s->surface != EGL_NO_SURFACE) eglDestroySurface(s->display, s->surface);
     if (s->context != EGL_NO_CONTEXT) eglDestroyContext(s->display, s->context);
     eglTerminate(s->display);
+}
+
+static void egl_close(dv_gpu_platform *p)
+{
+    egl_state *s = (egl_state *)p->state;
+    if (!s) return;
+    egl_release(s);
     free(s);
     p->state = NULL;
 }
@@ -129,19 +135,13 @@ int dv_gpu_egl_open(dv_gpu_platform *p, const char *which, char *why, size_t why
     }
     if (!eglMakeCurrent(s.display, s.surface, s.surface, s.context)) {
         snprintf(why, why_size, "cannot make the context current (EGL error 0x%x)", (unsigned)eglGetError());
-        p->state = &s;
-        egl_close(p);
+        egl_release(&s);
         return 0;
     }
     p->state = malloc(sizeof s);
     if (!p->state) {
         snprintf(why, why_size, "out of memory");
-        p->state = &s;
-        eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        if (s.surface != EGL_NO_SURFACE) eglDestroySurface(s.display, s.surface);
-        eglDestroyContext(s.display, s.context);
-        eglTerminate(s.display);
-        p->state = NULL;
+        egl_release(&s);
         return 0;
     }
     memcpy(p->state, &s, sizeof s);
