@@ -1056,12 +1056,12 @@ PYBIND11_MODULE(_dacvox, m)
              "Shadow rays: True where a solid cell is met with 0 <= t <= t_max.")
         .def("camera_rays", &blob_camera_rays, py::arg("width"), py::arg("height"), py::arg("eye") = py::none(),
              py::arg("target") = py::none(), py::arg("up") = py::make_tuple(0, 0, 1), py::arg("fov") = 45.0,
-             py::arg("azimuth") = 30.0, py::arg("elevation") = 20.0, py::arg("distance") = 1.0,
+             py::arg("azimuth") = 30.0, py::arg("elevation") = 20.0, py::arg("distance") = 0.5,
              "The renderer's primary rays: (origins, dirs), each (H, W, 3) float32.")
         .def("render", &blob_render, py::arg("width"), py::arg("height"), py::arg("eye") = py::none(),
              py::arg("target") = py::none(), py::arg("up") = py::make_tuple(0, 0, 1), py::arg("fov") = 45.0,
              py::arg("shadows") = false, py::arg("azimuth") = 30.0, py::arg("elevation") = 20.0,
-             py::arg("distance") = 1.0, py::arg("light") = py::none(), py::arg("ambient") = py::none(),
+             py::arg("distance") = 0.5, py::arg("light") = py::none(), py::arg("ambient") = py::none(),
              py::arg("background") = py::none(), py::arg("threads") = 0,
              "Renders an (H, W, 3) uint8 image; without eye/target the camera orbits the scene.")
         .def("stats", &blob_stats, "The figures of `dacvox info --json` as a dict (same keys, no 'file').")
