@@ -1,44 +1,10 @@
 /* The CLI's .vox commands (info, dump, generate): outputs, exit codes, one-line errors. */
-#include "cli.h"
+#include "cli_capture.h"
 #include "harness.h"
 #include "test_vox_builder.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-/* Runs the CLI with argv (NULL-terminated) and captures stdout/stderr. */
-static int run(char **out, char **err, const char *const *args)
-{
-    char *argv[32];
-    int argc = 0, rc;
-    FILE *fo = tmpfile(), *fe = tmpfile();
-    long n;
-    argv[argc++] = (char *)"dacvox";
-    while (args[argc - 1] && argc < 31) {
-        argv[argc] = (char *)args[argc - 1];
-        argc++;
-    }
-    argv[argc] = NULL;
-    rc = dacvox_cli_run(argc, argv, fo, fe);
-    n = ftell(fo);
-    *out = (char *)calloc((size_t)n + 1, 1);
-    rewind(fo);
-    if (n > 0 && fread(*out, 1, (size_t)n, fo) != (size_t)n) rc = 99;
-    n = ftell(fe);
-    *err = (char *)calloc((size_t)n + 1, 1);
-    rewind(fe);
-    if (n > 0 && fread(*err, 1, (size_t)n, fe) != (size_t)n) rc = 99;
-    fclose(fo);
-    fclose(fe);
-    return rc;
-}
-
-static int count_lines(const char *s)
-{
-    int n = 0;
-    for (; *s; s++) n += *s == '\n';
-    return n;
-}
 
 /* Exit 1 with exactly one "dacvox: ..." line on stderr and nothing on stdout. */
 static void expect_failure(const char *const *args, const char *needle)
