@@ -50,6 +50,51 @@ void tu_alloc_init(tu_alloc *t, uint64_t fail_at)
     t->live = 0;
 }
 
+static void *tu_peak_alloc_fn(void *user, size_t size)
+{
+    tu_peak_alloc *p = (tu_peak_alloc *)user;
+    size_t *b = (size_t *)malloc(size + sizeof(size_t) * 2);
+    if (!b) return NULL;
+    b[0] = size;
+    p->live += size;
+    p->blocks++;
+    if (p->live > p->peak) p->peak = p->live;
+    return b + 2;
+}
+
+static void tu_peak_free_fn(void *user, void *ptr)
+{
+    tu_peak_alloc *p = (tu_peak_alloc *)user;
+    size_t *b;
+    if (!ptr) return;
+    b = (size_t *)ptr - 2;
+    p->live -= b[0];
+    p->blocks--;
+    free(b);
+}
+
+void tu_peak_alloc_init(tu_peak_alloc *p)
+{
+    memset(p, 0, sizeof *p);
+    p->a.alloc = tu_peak_alloc_fn;
+    p->a.free = tu_peak_free_fn;
+    p->a.user = p;
+}
+
+dacvox_dag *tu_build_dag(const dacvox_voxel *v, size_t n, uint32_t leaf_side, int geometry_only)
+{
+    dacvox_build_options o;
+    dacvox_dag *dag = NULL;
+    dacvox_error e;
+    dacvox_status s;
+    dacvox_build_options_defaults(&o);
+    o.leaf_side = leaf_side;
+    o.geometry_only = geometry_only;
+    s = dacvox_dag_build_voxels(v, n, &o, &dag, &e);
+    CHECK_MSG(s == DACVOX_OK, "%s: %s", dacvox_status_string(s), e.message);
+    return dag;
+}
+
 void tu_rng_seed(tu_rng *r, uint64_t seed) { r->s = seed ? seed : 0x9E3779B97F4A7C15ull; }
 
 uint64_t tu_rng_next(tu_rng *r)

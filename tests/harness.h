@@ -53,6 +53,18 @@ typedef struct tu_alloc {
 } tu_alloc;
 void tu_alloc_init(tu_alloc *t, uint64_t fail_at);
 
+/* Allocator that tracks live and peak bytes (each block carries its size in a header). */
+typedef struct tu_peak_alloc {
+    dacvox_allocator a;
+    uint64_t live, peak; /* bytes */
+    int64_t blocks;      /* allocations not yet freed */
+} tu_peak_alloc;
+void tu_peak_alloc_init(tu_peak_alloc *p);
+
+/* Builds a DAG of voxels with default options but leaf_side and geometry_only; a failure is
+ * a failed check (and NULL). */
+dacvox_dag *tu_build_dag(const dacvox_voxel *v, size_t n, uint32_t leaf_side, int geometry_only);
+
 /* Deterministic xorshift64* RNG. */
 typedef struct tu_rng { uint64_t s; } tu_rng;
 void tu_rng_seed(tu_rng *r, uint64_t seed);

@@ -46,20 +46,6 @@ static dacvox_voxel *random_scene(tu_rng *r, uint32_t max_side, unsigned pattern
     return v;
 }
 
-static dacvox_dag *build_dag(const dacvox_voxel *v, size_t n, uint32_t leaf_side, int geometry_only)
-{
-    dacvox_build_options o;
-    dacvox_dag *dag = NULL;
-    dacvox_error e;
-    dacvox_status s;
-    dacvox_build_options_defaults(&o);
-    o.leaf_side = leaf_side;
-    o.geometry_only = geometry_only;
-    s = dacvox_dag_build_voxels(v, n, &o, &dag, &e);
-    CHECK_MSG(s == DACVOX_OK, "%s: %s", dacvox_status_string(s), e.message);
-    return dag;
-}
-
 /* ---- independent size counts ---- */
 
 /* 14 + sum over inner nodes of (1 + popcount(mask)) + 2 * leaves, from the DAG's masks. */
@@ -289,7 +275,7 @@ static void check_lookups(const dv_svdag32 *s, const dv_dag *dag, const dacvox_v
 /* Everything about one scene. With a small root cube, also the brute-force size. */
 static void check_scene(const dacvox_voxel *v, size_t n, tu_rng *r, const char *what)
 {
-    dacvox_dag *dag = build_dag(v, n, 4, 1);
+    dacvox_dag *dag = tu_build_dag(v, n, 4, 1);
     dv_svdag32 s;
     dacvox_voxel *got = NULL;
     size_t got_n = 0;
@@ -353,7 +339,7 @@ static void test_small_cases(void)
     v[1].z = INT32_MAX - 1000000;
     check_scene(v, 2, &r, "two far voxels");
     /* the empty scene: just the header */
-    dag = build_dag(NULL, 0, 4, 1);
+    dag = tu_build_dag(NULL, 0, 4, 1);
     CHECK_STATUS(dv_svdag32_build(dag, NULL, &s, NULL), DACVOX_OK);
     CHECK(s.word_count == DV_SVDAG32_HEADER_WORDS && s.words[DV_SVDAG32_LEVELS] == 0);
     CHECK(dv_svdag32_lookup(s.words, s.word_count, 0, 0, 0) == 0);
@@ -426,7 +412,7 @@ static void test_malformed(void)
     dacvox_error e;
     tu_rng_seed(&r, 17);
     v = random_scene(&r, 12, 0, &n);
-    dag = build_dag(v, n, 4, 1);
+    dag = tu_build_dag(v, n, 4, 1);
     CHECK_STATUS(dv_svdag32_build(dag, NULL, &s, NULL), DACVOX_OK);
     for (len = 0; len < s.word_count; len++) {
         uint32_t *copy = (uint32_t *)malloc((len ? len : 1) * sizeof(uint32_t));
@@ -478,9 +464,9 @@ static void test_arguments_and_allocation(void)
     uint64_t k;
     tu_rng_seed(&r, 19);
     v = random_scene(&r, 16, 1, &n);
-    colour = build_dag(v, n, 4, 0);
-    leaf2 = build_dag(v, n, 2, 1);
-    dag = build_dag(v, n, 4, 1);
+    colour = tu_build_dag(v, n, 4, 0);
+    leaf2 = tu_build_dag(v, n, 2, 1);
+    dag = tu_build_dag(v, n, 4, 1);
     memset(&s, 0x55, sizeof s);
     CHECK_STATUS(dv_svdag32_build(colour, NULL, &s, &e), DACVOX_ERROR_INVALID_ARGUMENT);
     CHECK(s.words == NULL);

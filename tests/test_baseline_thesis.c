@@ -46,20 +46,6 @@ static dacvox_voxel *random_scene(tu_rng *r, uint32_t max_side, unsigned pattern
     return v;
 }
 
-static dacvox_dag *build_dag(const dacvox_voxel *v, size_t n, uint32_t leaf_side, int geometry_only)
-{
-    dacvox_build_options o;
-    dacvox_dag *dag = NULL;
-    dacvox_error e;
-    dacvox_status s;
-    dacvox_build_options_defaults(&o);
-    o.leaf_side = leaf_side;
-    o.geometry_only = geometry_only;
-    s = dacvox_dag_build_voxels(v, n, &o, &dag, &e);
-    CHECK_MSG(s == DACVOX_OK, "%s: %s", dacvox_status_string(s), e.message);
-    return dag;
-}
-
 /* Brute force: a node per distinct non-empty cube of every depth down to unit voxels (one
  * header word each), a pointer per (distinct parent, non-empty octant). */
 static uint64_t words_from_reference(const ref_dag *r, uint64_t *nodes)
@@ -185,7 +171,7 @@ static void check_dac(const dv_thesis *t, unsigned fixed_width, const dacvox_vox
 
 static void check_scene(const dacvox_voxel *v, size_t n, int with_leaf1, const char *what)
 {
-    dacvox_dag *dag = build_dag(v, n, 2, 0);
+    dacvox_dag *dag = tu_build_dag(v, n, 2, 0);
     dv_thesis t, t1;
     dv_thesis_dac opt, four;
     dacvox_voxel *got = NULL;
@@ -197,7 +183,7 @@ static void check_scene(const dacvox_voxel *v, size_t n, int with_leaf1, const c
     CHECK(dv_thesis_bytes(&t) == 4 * ((uint64_t)t.word_count + DV_THESIS_HEADER_WORDS));
     if (with_leaf1) {
         /* an independent build path: the builder's own unit-voxel leaves */
-        dacvox_dag *dag1 = build_dag(v, n, 1, 0);
+        dacvox_dag *dag1 = tu_build_dag(v, n, 1, 0);
         CHECK_STATUS(dv_thesis_build(dag1, NULL, &t1, &e), DACVOX_OK);
         /* a side-2 DAG has L >= 2, so a scene of side <= 2 gains one root level there */
         if (dag1->levels == dag->levels)
@@ -274,7 +260,7 @@ static void test_small_cases(void)
     v[1].c = 7;
     check_scene(v, 2, 1, "two far voxels");
     /* the empty scene: no word */
-    dag = build_dag(NULL, 0, 2, 0);
+    dag = tu_build_dag(NULL, 0, 2, 0);
     CHECK_STATUS(dv_thesis_build(dag, NULL, &t, NULL), DACVOX_OK);
     CHECK(t.word_count == 0 && t.words == NULL && dv_thesis_bytes(&t) == 4 * DV_THESIS_HEADER_WORDS);
     CHECK_STATUS(dv_thesis_decode(&t, NULL, &got, &got_n, NULL), DACVOX_OK);
@@ -348,7 +334,7 @@ static void test_malformed(void)
     dacvox_error e;
     tu_rng_seed(&r, 29);
     v = random_scene(&r, 10, 0, &n);
-    dag = build_dag(v, n, 2, 0);
+    dag = tu_build_dag(v, n, 2, 0);
     CHECK_STATUS(dv_thesis_build(dag, NULL, &t, NULL), DACVOX_OK);
     bad = t;
     for (bad.word_count = 0; bad.word_count < t.word_count; bad.word_count++) {
@@ -406,9 +392,9 @@ static void test_arguments_and_allocation(void)
     uint64_t k;
     tu_rng_seed(&r, 31);
     v = random_scene(&r, 16, 1, &n);
-    geometry = build_dag(v, n, 2, 1);
-    leaf4 = build_dag(v, n, 4, 0);
-    dag = build_dag(v, n, 2, 0);
+    geometry = tu_build_dag(v, n, 2, 1);
+    leaf4 = tu_build_dag(v, n, 4, 0);
+    dag = tu_build_dag(v, n, 2, 0);
     memset(&t, 0x55, sizeof t);
     CHECK_STATUS(dv_thesis_build(geometry, NULL, &t, &e), DACVOX_ERROR_INVALID_ARGUMENT);
     CHECK(t.words == NULL);

@@ -209,15 +209,8 @@ done:
     free(flags);
 }
 
-typedef struct layout_opt {
-    const char *name;
-    int geometry;
-    uint32_t leaf_side;
-    int force_plain, force_dac;
-    dacvox_blob_choice unique, inline_masks;
-} layout_opt;
-
-static const layout_opt LAYOUTS[] = {
+/* The layouts traced on the GPU (a subset of TT_VARIANTS, llvmpipe being slow). */
+static const tt_variant LAYOUTS[] = {
     {"colour 2^3", 0, 2, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
     {"geometry 2^3", 1, 2, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
     {"colour 2^3 dac+unique", 0, 2, 0, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO},
@@ -225,18 +218,6 @@ static const layout_opt LAYOUTS[] = {
     {"geometry 2^3 table", 1, 2, 0, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_NEVER},
     {"geometry 4^3", 1, 4, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
 };
-
-static dacvox_dag *build_dag(const char *name, const dacvox_voxel *v, size_t n, int geometry, uint32_t leaf_side)
-{
-    dacvox_build_options bo;
-    dacvox_dag *dag = NULL;
-    dacvox_error err;
-    dacvox_build_options_defaults(&bo);
-    bo.geometry_only = geometry;
-    bo.leaf_side = leaf_side;
-    if (dacvox_dag_build_voxels(v, n, &bo, &dag, &err) != DACVOX_OK) fprintf(stderr, "%s: %s\n", name, err.message);
-    return dag;
-}
 
 /* All programs and layouts (the first two layouts only when !all) on one voxel set. */
 static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, size_t n, uint64_t seed, int all)
@@ -284,8 +265,8 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         }
     }
     for (li = 0; li < (all ? sizeof LAYOUTS / sizeof LAYOUTS[0] : 2); li++) {
-        const layout_opt *lo = &LAYOUTS[li];
-        dacvox_dag *dag = build_dag(name, v, n, lo->geometry, lo->leaf_side);
+        const tt_variant *lo = &LAYOUTS[li];
+        dacvox_dag *dag = tt_build_dag(name, v, n, lo->geometry, lo->leaf_side);
         dacvox_blob_options o;
         dacvox_traversal trav;
         uint32_t *words = NULL;
@@ -317,7 +298,7 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         dacvox_free(NULL, words);
     }
     {
-        dacvox_dag *dag = build_dag(name, v, n, 1, 4);
+        dacvox_dag *dag = tt_build_dag(name, v, n, 1, 4);
         dv_svdag32 sv;
         target t;
         CHECK(dag && dv_svdag32_build(dag, NULL, &sv, NULL) == DACVOX_OK);

@@ -7,44 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- an allocator that tracks the peak of live bytes ---- */
-typedef struct peak_alloc {
-    dacvox_allocator a;
-    uint64_t live, peak;
-    int64_t blocks;
-} peak_alloc;
-
-static void *peak_malloc(void *user, size_t size)
-{
-    peak_alloc *p = (peak_alloc *)user;
-    size_t *b = (size_t *)malloc(size + sizeof(size_t) * 2);
-    if (!b) return NULL;
-    b[0] = size;
-    p->live += size;
-    p->blocks++;
-    if (p->live > p->peak) p->peak = p->live;
-    return b + 2;
-}
-
-static void peak_free(void *user, void *ptr)
-{
-    peak_alloc *p = (peak_alloc *)user;
-    size_t *b;
-    if (!ptr) return;
-    b = (size_t *)ptr - 2;
-    p->live -= b[0];
-    p->blocks--;
-    free(b);
-}
-
-static void peak_init(peak_alloc *p)
-{
-    memset(p, 0, sizeof *p);
-    p->a.alloc = peak_malloc;
-    p->a.free = peak_free;
-    p->a.user = p;
-}
-
 /* ---- a minimal .vox writer: one model, many instances of it under one group ---- */
 typedef struct buf {
     uint8_t *d;
@@ -276,10 +238,10 @@ static void test_reader_default_bound(void)
     const uint32_t instances = (uint32_t)((((uint64_t)1 << 25) + 4096) / per + 1);
     buf b = make_vox(side, per, instances, 0);
     dacvox_vox_options o;
-    peak_alloc p;
+    tu_peak_alloc p;
     dacvox_scene *sc = NULL;
     dacvox_error e;
-    peak_init(&p);
+    tu_peak_alloc_init(&p);
     dacvox_vox_options_defaults(&o);
     o.allocator = &p.a;
     CHECK(b.n < ((size_t)1 << 20) / 2 * 3);
@@ -390,8 +352,8 @@ static void test_blob_limits(void)
     /* the default: a tiny blob of 2^30 cells cannot make decoding allocate 16 GiB */
     w = solid_cube_blob(&nw);
     if (w) {
-        peak_alloc p;
-        peak_init(&p);
+        tu_peak_alloc p;
+        tu_peak_alloc_init(&p);
         CHECK(nw < 256);
         dacvox_blob_read_options_defaults(&ro);
         CHECK(ro.max_voxels == (uint64_t)1 << 25);

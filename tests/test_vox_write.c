@@ -366,32 +366,6 @@ static void test_validation(void)
 
 /* ---- memory ---- */
 
-typedef struct peak_alloc {
-    dacvox_allocator a;
-    size_t live, peak;
-} peak_alloc;
-
-static void *peak_fn(void *user, size_t size)
-{
-    peak_alloc *p = (peak_alloc *)user;
-    size_t *b = (size_t *)malloc(size + sizeof(size_t) * 2);
-    if (!b) return NULL;
-    b[0] = size;
-    p->live += size;
-    if (p->live > p->peak) p->peak = p->live;
-    return b + 2;
-}
-
-static void peak_free(void *user, void *ptr)
-{
-    peak_alloc *p = (peak_alloc *)user;
-    size_t *b;
-    if (!ptr) return;
-    b = (size_t *)ptr - 2;
-    p->live -= b[0];
-    free(b);
-}
-
 static dacvox_status null_write(void *user, const void *data, size_t size)
 {
     (void)data;
@@ -405,7 +379,7 @@ static void test_bounded_memory(void)
      * records plus small tables, not a copy of the stream or of the file. */
     size_t n = 300 * 300 * 40, i = 0;
     dacvox_voxel *v = (dacvox_voxel *)calloc(n, sizeof *v);
-    peak_alloc p;
+    tu_peak_alloc p;
     dacvox_vox_write_options o;
     uint64_t bytes = 0;
     int32_t x, y, z;
@@ -417,15 +391,12 @@ static void test_bounded_memory(void)
                 v[i].z = z;
                 v[i].c = (uint8_t)(1 + (x + y) % 200);
             }
-    p.a.alloc = peak_fn;
-    p.a.free = peak_free;
-    p.a.user = &p;
-    p.live = p.peak = 0;
+    tu_peak_alloc_init(&p);
     dacvox_vox_write_options_defaults(&o);
     o.allocator = &p.a;
     CHECK_STATUS(dacvox_vox_write(v, n, NULL, &o, null_write, &bytes, NULL), DACVOX_OK);
     CHECK(p.live == 0);
-    CHECK_MSG(p.peak <= 4 * n + (3u << 20), "peak %zu bytes for %zu voxels", p.peak, n);
+    CHECK_MSG(p.peak <= 4 * n + (3u << 20), "peak %llu bytes for %zu voxels", (unsigned long long)p.peak, n);
     CHECK(bytes > 4 * n && bytes < 4 * n + 4096);
     free(v);
 }
