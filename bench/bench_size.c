@@ -27,6 +27,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "baseline.h"
+#include "bench_clock.h"
 #include "dacvox/blob.h"
 
 #include <stdio.h>
@@ -68,20 +69,6 @@ typedef struct config {
     uint32_t brick;
     uint64_t max_memory;
 } config;
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static double peak_rss_mib(void)
-{
-    struct rusage u;
-    getrusage(RUSAGE_SELF, &u);
-    return (double)u.ru_maxrss / 1024.0; /* Linux: KiB */
-}
 
 /* Copies src into dst, cut to fit. */
 static void copy_text(char *dst, size_t size, const char *src)
