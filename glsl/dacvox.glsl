@@ -21,9 +21,17 @@
  *                         dacvox_load_levels() (it contains a barrier) before tracing.
  *   DACVOX_SVDAG32        trace a Kampe SVDAG32 buffer (libdacvox's baseline, baseline.h) with the
  *                         same skeleton instead of a .dacvox blob (benchmarks).
+ *   DACVOX_BOUNDS_CHECK   checked mode, for blobs that were not validated: every read of
+ *                         DACVOX_BUFFER is checked against its .length() (or DACVOX_BUFFER_WORDS,
+ *                         when defined, whichever is smaller) and reads 0 out of range; a custom
+ *                         dacvox_read_u32 must do its own check. An impossible header makes the
+ *                         scene empty, and the step loop stops after DACVOX_MAX_STEPS (default: a
+ *                         bound no ray of any blob with a sane header reaches) with a miss. Answers
+ *                         on corrupted data are meaningless but every query ends; valid blobs
+ *                         give the same answers as without it. See "checked mode" below.
  *
- * The blob must have passed dacvox_blob_validate (dacvox_blob_read_file does it): then every
- * read stays inside it and every loop is bounded.
+ * Without DACVOX_BOUNDS_CHECK the blob must have passed dacvox_blob_validate
+ * (dacvox_blob_read_file does it): then every read stays inside it and every loop is bounded.
  */
 #ifndef DACVOX_GLSL_INCLUDED
 #define DACVOX_GLSL_INCLUDED
@@ -80,7 +88,18 @@
 #ifndef DACVOX_BUFFER
 #error "dacvox.glsl: #define DACVOX_BUFFER as the engine's uint[] holding the blob, or DACVOX_CUSTOM_READ with your own uint dacvox_read_u32(uint word)"
 #endif
+#if !defined(DACVOX_BOUNDS_CHECK)
 uint dacvox_read_u32(uint word) { return DACVOX_BUFFER[word]; }
+#elif defined(DACVOX_BUFFER_WORDS)
+/* checked: the engine says how many words of the buffer are the blob */
+uint dacvox_read_u32(uint word)
+{
+    return word < min(uint(DACVOX_BUFFER_WORDS), uint(DACVOX_BUFFER.length())) ? DACVOX_BUFFER[word] : 0u;
+}
+#else
+/* checked: out of range reads 0, like the C copy's DVT_READ */
+uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? DACVOX_BUFFER[word] : 0u; }
+#endif
 #endif
 #define DVT_READ(w) dacvox_read_u32(w)
 #define DVT_READ_HDR(w) dacvox_read_u32(w)
@@ -96,6 +115,7 @@ uint dacvox_read_u32(uint word) { return DACVOX_BUFFER[word]; }
  * this file stands alone in GLSL. C compiles the originals instead; tests/test_traverse_glsl.c
  * checks every copy against them. */
 #ifndef DACVOX_BLOB_LAYOUT_H
+#define DV_BLOB_HEADER_WORDS 32u
 #define DV_BLOB_HDR_HEADER_WORDS 4u
 #define DV_BLOB_HDR_FLAGS 6u
 #define DV_BLOB_HDR_LEVELS 7u
@@ -116,6 +136,7 @@ uint dacvox_read_u32(uint word) { return DACVOX_BUFFER[word]; }
 #define DV_BLOB_DIR_DAC_BASE 8u
 #define DV_BLOB_DIR_DAC_WIDTHS_LO 9u
 #define DV_BLOB_DIR_DAC_WIDTHS_HI 10u
+#define DV_BLOB_DIR_RECORD_WORDS 11u
 #endif
 /* SVDAG32 header words (baseline.h's DV_SVDAG32_*, as unsigned literals). */
 #define DVT_SVDAG32_LEVELS 0u
@@ -205,6 +226,102 @@ struct dvt_hit {
 };
 DVT_TYPEDEF(dvt_hit)
 
+/* ================================= checked mode ================================= */
+/* With DACVOX_BOUNDS_CHECK the traversal is safe on any words: the bridge checks every read,
+ * and the helpers below make the scene empty when its header is impossible, keep DAC chunk
+ * shifts below 32 and cap the step loop. Nothing else in the traversal knows the mode: it calls
+ * these through the DVT_CHECK_* hooks, which expand to nothing without it. On a valid blob none
+ * of them changes anything (each tests what dacvox_blob_validate already proved). */
+#ifdef DACVOX_BOUNDS_CHECK
+/* v as an unsigned number in the same order: int32 comparisons that cannot overflow */
+DVT_FN dvt_uint dvt_ordered(dvt_int v) { return DVT_U(v) ^ 0x80000000u; }
+
+/* 1 when the inclusive box [lo, hi] of one axis lies in the root cube [org, org + side), as
+ * validation requires: then no coordinate difference of the traversal overflows. */
+DVT_FN dvt_uint dvt_axis_sane(dvt_int org, dvt_int lo, dvt_int hi, dvt_uint side)
+{
+    if (dvt_ordered(lo) < dvt_ordered(org) || dvt_ordered(hi) < dvt_ordered(lo)) return 0u;
+    return DVT_U(hi) - DVT_U(org) < side ? 1u : 0u;
+}
+
+/* s, or s made empty (inner = 0: every query misses) when its header is impossible: levels and
+ * inner levels that do not fit the stack, a shift or each other, an unknown leaf kind, a box
+ * outside the root cube, a header or directory record shorter than the format's. */
+DVT_FN dvt_scene dvt_checked_scene(DVT_BUF_PARAM dvt_scene s)
+{
+    dvt_uint ok = 1u;
+    if (s.inner == 0u || s.inner > DVT_MAX_INNER || s.levels > DVT_MAX_INNER + 1u) ok = 0u;
+    if ((s.leaf_log2 != 1u && s.leaf_log2 != 2u) || s.levels != s.inner + s.leaf_log2) ok = 0u;
+#ifndef DACVOX_SVDAG32
+    {
+        /* inline masks are 2^3 geometry leaves only */
+        dvt_uint flags = DVT_READ_HDR(DV_BLOB_HDR_FLAGS);
+        if ((flags & DV_BLOB_FLAG_LEAF_MASKS_INLINE) != 0u &&
+            ((flags & DV_BLOB_FLAG_GEOMETRY_ONLY) == 0u || s.leaf_log2 != 1u))
+            ok = 0u;
+        if (DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) < DV_BLOB_HEADER_WORDS ||
+            DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS) < DV_BLOB_DIR_RECORD_WORDS)
+            ok = 0u;
+    }
+#else
+    DVT_UNUSED(buf);
+#endif
+    if (ok != 0u) {
+        dvt_uint side = 1u << s.levels;
+        if (dvt_axis_sane(s.org.x, s.bmin.x, s.bmax.x, side) == 0u || dvt_axis_sane(s.org.y, s.bmin.y, s.bmax.y, side) == 0u ||
+            dvt_axis_sane(s.org.z, s.bmin.z, s.bmax.z, side) == 0u)
+            ok = 0u;
+    }
+    if (ok == 0u) s.inner = 0u;
+    return s;
+}
+
+/* Iterations dvt_trace may take in a scene of side 2^levels.
+ * Why no ray of a sane header reaches it: each iteration returns (once), descends one level, or
+ * leaves an empty child through its far plane P crossed first. The far planes of the current
+ * child are never crossed yet and crossing times grow with P, so each exit is a later event in
+ * the (t, axis, plane) order than the last: every plane of an axis is left through at most
+ * once, and (being before the box's exit) lies in 1..2^L - 1: at most 3 (2^L - 1) exits. An exit
+ * through P pops to height v2(P) (P's lowest set bit), rising at most v2(P), and the v2(P) of
+ * distinct P < 2^L sum to 2^L - 1 - L per axis. Descents are L - 1 plus the rises minus the
+ * final height, so a ray takes at most
+ *     (L - 1) + 3 (2^L - 1 - L) + 3 (2^L - 1) + 1 = 6 * 2^L - 2L - 6
+ * iterations, whatever the occupancy: only the geometry decides it, and the data only which
+ * child is occupied. (tests/test_traverse_checked.c measures the worst rays of all-occupied
+ * scenes against it.) The default, 8 * 2^L, keeps a margin; an engine's DACVOX_MAX_STEPS can
+ * only lower it (to bound frame time: a valid ray cut short is then a miss). */
+DVT_FN dvt_uint dvt_step_cap(dvt_uint levels)
+{
+    dvt_uint cap = 8u << (levels < DVT_MAX_INNER + 1u ? levels : DVT_MAX_INNER + 1u);
+#ifdef DACVOX_MAX_STEPS
+    if (DVT_U(DACVOX_MAX_STEPS) < cap) cap = DVT_U(DACVOX_MAX_STEPS);
+#endif
+    return cap;
+}
+
+/* 1 when DAC level l's chunk would end past bit 32 of the value (widths 0..l summing to more
+ * than 32): the DAC then ends before it, so every width is 1..32 and every shift below 32. */
+DVT_FN dvt_uint dvt_dac_width_over(dvt_uint lo, dvt_uint hi, dvt_uint l)
+{
+    dvt_uint bits = 0u;
+    for (dvt_uint j = 0u; j < 8u && j <= l; j++) bits = bits + ((j < 4u ? lo >> (8u * j) : hi >> (8u * (j - 4u))) & 0xFFu);
+    return bits > 32u ? 1u : 0u;
+}
+
+/* The hooks (one line each at their call sites). */
+#define DVT_CHECK_SCENE(s) s = dvt_checked_scene(DVT_BUF_ARG s)
+#define DVT_CHECK_STEPS_INIT(s) dvt_uint dvt_steps_left = dvt_step_cap(s.levels)
+#define DVT_CHECK_STEP() if (dvt_steps_left-- == 0u) return dvt_no_hit()
+#define DVT_CHECK_DAC_WIDTH(lo, hi, l) if (dvt_dac_width_over(lo, hi, l) != 0u) return 0u
+#define DVT_CHECK_INNER(n) ((n) < DVT_MAX_INNER ? (n) : DVT_MAX_INNER)
+#else
+#define DVT_CHECK_SCENE(s)
+#define DVT_CHECK_STEPS_INIT(s)
+#define DVT_CHECK_STEP()
+#define DVT_CHECK_DAC_WIDTH(lo, hi, l)
+#define DVT_CHECK_INNER(n) (n)
+#endif
+
 /* ============================ per-level descriptors ============================ */
 #ifndef DACVOX_SVDAG32
 /* Field f (DVT_L_*) of inner level k's descriptor, from the blob's directory record. */
@@ -236,7 +353,7 @@ shared uint dacvox_levels[DVT_MAX_INNER * DVT_LEVEL_WORDS];
 /* Fills the shared table; call it from every invocation of the work group before tracing. */
 void dacvox_load_levels()
 {
-    uint n = DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS) * DVT_LEVEL_WORDS;
+    uint n = DVT_CHECK_INNER(DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS)) * DVT_LEVEL_WORDS;
     uint threads = gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z;
     for (uint i = gl_LocalInvocationIndex; i < n; i += threads)
         dacvox_levels[i] = dvt_level_source(i / DVT_LEVEL_WORDS, i % DVT_LEVEL_WORDS);
@@ -350,6 +467,7 @@ DVT_FN dvt_uint dvt_read_field(DVT_BUF_PARAM dvt_uint w, dvt_uint bit, dvt_uint 
 
 DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
 {
+    DVT_CHECK_DAC_WIDTH(lo, hi, l);
     if (l < 4u) return (lo >> (8u * l)) & 0xFFu;
     if (l < 8u) return (hi >> (8u * (l - 4u))) & 0xFFu;
     return 0u;
@@ -727,7 +845,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 #ifndef DACVOX_SVDAG32
     dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
 #endif
+    DVT_CHECK_STEPS_INIT(s);
 
+    DVT_CHECK_SCENE(s);
     if (s.inner == 0u) return r;
     /* crossings at t = +inf (still axes, overflow) never happen; a NaN t_max is no limit */
     t_lim = t_max < DVT_FLT_MAX ? t_max : DVT_FLT_MAX;
@@ -789,6 +909,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
         dvt_uint co = (((p.x >> h) & 1u) | (((p.y >> h) & 1u) << 1) | (((p.z >> h) & 1u) << 2)) ^ mm;
         dvt_uint occupied;
         dvt_uvec3 u; /* inside a leaf: the child's unmirrored cell (or 2^3 block) in the leaf */
+        DVT_CHECK_STEP();
         DVT_STEP();
         u.x = (ax.neg != 0u ? ~p.x : p.x) & lm;
         u.y = (ay.neg != 0u ? ~p.y : p.y) & lm;
@@ -895,6 +1016,7 @@ DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
     dvt_leaf f;
     dvt_uint v = 0u;
     dvt_uint lm;
+    DVT_CHECK_SCENE(s);
     if (s.inner == 0u) return 0u;
     if (cell.x < s.bmin.x || cell.x > s.bmax.x || cell.y < s.bmin.y || cell.y > s.bmax.y || cell.z < s.bmin.z ||
         cell.z > s.bmax.z)

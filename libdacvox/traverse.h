@@ -2,6 +2,8 @@
  * (libdacvox/traverse_shared.h compiles it as C), one per buffer format and per counting mode:
  *   traverse_blob.c            .dacvox blob, fast          dv_trace_blob_*
  *   traverse_blob_counted.c    .dacvox blob, counts reads  dv_trace_blob_counted_*
+ *   traverse_blob_checked.c    .dacvox blob, checked mode  dv_trace_blob_checked_*
+ *                              (any words: DACVOX_BOUNDS_CHECK, glsl/README.md)
  *   traverse_svdag32.c         Kampe SVDAG32 baseline      dv_trace_svdag32_*
  *   traverse_svdag32_counted.c                             dv_trace_svdag32_counted_*
  * and the SVDAG32 entry points benchmarks compare against (traverse.c). */
@@ -15,6 +17,7 @@
  * DACVOX_TRAVERSAL_LEVEL_WORDS words per inner level) and, in the counting copies, counters. */
 typedef struct dvt_buf {
     const uint32_t *words;
+    size_t num_words;      /* checked copies: reads at or past it give 0 (the others ignore it) */
     const uint32_t *level;
     uint64_t reads;        /* words of masks, pointers and leaves */
     uint64_t header_reads; /* header words */
@@ -35,6 +38,13 @@ void dv_trace_blob_levels(const uint32_t *words, uint32_t level[DACVOX_TRAVERSAL
     void prefix##_lookup(dvt_buf *buf, const int32_t *cells, size_t count, uint8_t *values, uint64_t *hits_found)
 DV_TRACE_DECLARE(dv_trace_blob);
 DV_TRACE_DECLARE(dv_trace_blob_counted);
+DV_TRACE_DECLARE(dv_trace_blob_checked);
+
+/* The checked copy's buffer over any num_words words (validated or not): level is filled with
+ * checked reads, and every query on *buf then reads only words [0, num_words), ends within its
+ * step cap and is free of undefined behaviour; an impossible header answers misses. */
+void dv_trace_blob_checked_init(dvt_buf *buf, uint32_t level[DACVOX_TRAVERSAL_MAX_INNER * DACVOX_TRAVERSAL_LEVEL_WORDS],
+                                const uint32_t *words, size_t num_words);
 DV_TRACE_DECLARE(dv_trace_svdag32);
 DV_TRACE_DECLARE(dv_trace_svdag32_counted);
 

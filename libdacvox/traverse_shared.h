@@ -5,6 +5,8 @@
  *   #define DVT_PREFIX dv_trace_blob   (names: DVT_PREFIX##_first, _any, _lookup)
  *   #define DVT_COUNT 1                (optional: count reads and steps in the dvt_buf)
  *   #define DACVOX_SVDAG32 1           (optional: the SVDAG32 format instead of the blob)
+ *   #define DACVOX_BOUNDS_CHECK 1      (optional: checked mode, safe on any words: every read
+ *                                       checked against buf->num_words, 0 out of range)
  *   #include "traverse_shared.h"
  */
 #ifndef DACVOX_TRAVERSE_SHARED_H
@@ -57,29 +59,49 @@ static inline uint32_t dvt_popcount8(uint32_t v)
 static inline int32_t dvt_as_int(uint32_t v) { return v <= 0x7FFFFFFFu ? (int32_t)v : -(int32_t)(~v) - 1; }
 #define DVT_AS_INT(v) dvt_as_int(v)
 
+#ifdef DACVOX_BOUNDS_CHECK
+/* Word w, or 0 past the buffer's end: what the GLSL's checked dacvox_read_u32 answers. */
+static inline uint32_t dvt_checked_word(const dvt_buf *b, uint32_t w) { return w < b->num_words ? b->words[w] : 0u; }
+#define DVT_WORD(b, w) dvt_checked_word((b), (w))
+#else
+#define DVT_WORD(b, w) ((b)->words[(w)])
+#endif
+
 #if defined(DVT_COUNT) && DVT_COUNT
 static inline uint32_t dvt_count_read(dvt_buf *b, uint32_t w)
 {
     b->reads++;
-    return b->words[w];
+    return DVT_WORD(b, w);
 }
 static inline uint32_t dvt_count_header(dvt_buf *b, uint32_t w)
 {
     b->header_reads++;
-    return b->words[w];
+    return DVT_WORD(b, w);
 }
 #define DVT_READ(w) dvt_count_read(buf, (w))
 #define DVT_READ_HDR(w) dvt_count_header(buf, (w))
 #define DVT_STEP() (buf->steps++)
 #else
-#define DVT_READ(w) (buf->words[(w)])
-#define DVT_READ_HDR(w) (buf->words[(w)])
+#define DVT_READ(w) DVT_WORD(buf, (w))
+#define DVT_READ_HDR(w) DVT_WORD(buf, (w))
 #define DVT_STEP() ((void)0)
 #endif
 #define DVT_LEVEL(k, f) (buf->level[(k) * DVT_LEVEL_WORDS + (f)])
 
 #define DACVOX_C 1
 #include "../glsl/dacvox.glsl"
+
+#ifndef DACVOX_SVDAG32
+/* Fills level[DVT_MAX_INNER * DVT_LEVEL_WORDS] from the blob's directory (the rest zero): the
+ * table DVT_LEVEL reads. In checked mode its reads are checked too, and at most DVT_MAX_INNER
+ * levels exist whatever the header says. */
+static inline void dvt_fill_levels(dvt_buf *buf, uint32_t *level)
+{
+    uint32_t inner = DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS), k, f;
+    for (k = 0; k < DVT_MAX_INNER; k++)
+        for (f = 0; f < DVT_LEVEL_WORDS; f++) level[k * DVT_LEVEL_WORDS + f] = k < inner ? dvt_level_source(buf, k, f) : 0u;
+}
+#endif
 
 #define DVT_CAT2(a, b) a##b
 #define DVT_CAT(a, b) DVT_CAT2(a, b)
