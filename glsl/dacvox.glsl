@@ -795,12 +795,14 @@ DVT_FN dvt_uint dvt_before(float t1, dvt_int a1, dvt_uint p1, float t2, dvt_int 
     return p1 < p2 ? 1u : 0u;
 }
 
-/* 1 when the ray has crossed mirrored plane P of `axis` by event (kt, ka, kp): planes at or
- * behind the origin's cell are crossed from the start. */
+/* 1 when the ray has crossed mirrored plane P of `axis` at or before event (kt, ka, kp): planes
+ * at or behind the origin's cell are crossed from the start. "At": the plane of the event itself
+ * is crossed, so a ray entering the box through a plane inside a node starts in the cell behind
+ * it, never in the one before it (outside the box). */
 DVT_FN dvt_uint dvt_crossed(dvt_axis a, dvt_uint plane, dvt_int axis, float kt, dvt_int ka, dvt_uint kp)
 {
     if (DVT_I(plane) <= a.m0) return 1u;
-    return dvt_before(dvt_time(a, plane), axis, plane, kt, ka, kp);
+    return dvt_before(kt, ka, kp, dvt_time(a, plane), axis, plane) == 0u ? 1u : 0u;
 }
 
 DVT_FN dvt_hit dvt_no_hit(void)

@@ -325,7 +325,8 @@ static inline void tt_check_answers(tt_checker *c, const char *what, int geometr
               TT_RAYS);
     CHECK_MSG(exact_t == hits, "%s / %s: t differs from the walk's (within 1e-4) on %lu hits", c->name, what,
               (unsigned long)(hits - exact_t));
-    if (st) CHECK(st->queries == TT_RAYS && st->hits == hits && st->reads > 0 && st->steps >= TT_RAYS);
+    /* a hit takes at least one step (a miss of the box none) */
+    if (st) CHECK(st->queries == TT_RAYS && st->hits == hits && st->reads > 0 && st->steps >= hits);
 }
 
 static inline void tt_check_flags(tt_checker *c, const char *what)
