@@ -3,8 +3,12 @@
  * safe to use: stats, decoding (under a voxel limit), lookups at cells taken from the input and
  * around the box, and first-hit/any-hit rays and lookups through the traversal. Lookups through
  * the traversal must equal dacvox_blob_lookup, and in a blob that decodes (its header's count
- * and box are its cells') every ray hit must be a cell of that colour. Any disagreement aborts. */
+ * and box are its cells') every ray hit must be a cell of that colour. A blob that fails
+ * validation goes through the checked traversal (DACVOX_BOUNDS_CHECK, what a GPU tracing
+ * unvalidated words runs): rays and lookups must return, hits lie in the header's box, and any
+ * hit agree with first hit. Any disagreement aborts. */
 #include "dacvox/dacvox.h"
+#include "traverse.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -63,6 +67,49 @@ static void probe(const dacvox_traversal *tr, const uint32_t *w, size_t n, const
     }
 }
 
+/* Header word i as an int32, 0 past the end (as the checked traversal reads it). */
+static int64_t header_int(const uint32_t *w, size_t n, size_t i)
+{
+    uint32_t v = i < n ? w[i] : 0u;
+    return v <= 0x7FFFFFFFu ? (int64_t)v : (int64_t)v - ((int64_t)1 << 32);
+}
+
+/* Words that failed validation through the checked traversal: rays from outside the header's
+ * box towards cells in it picked by the input's words, and lookups of those cells. */
+static void probe_checked(const uint32_t *w, size_t n)
+{
+    uint32_t level[DACVOX_TRAVERSAL_MAX_INNER * DACVOX_TRAVERSAL_LEVEL_WORDS];
+    dacvox_ray rays[8];
+    dacvox_hit hits[8];
+    uint8_t any[8], values[8];
+    int32_t cells[3 * 8];
+    uint64_t found = 0;
+    dvt_buf b;
+    size_t k, a;
+    dv_trace_blob_checked_init(&b, level, w, n);
+    for (k = 0; k < 8; k++) {
+        for (a = 0; a < 3; a++) {
+            int64_t lo = header_int(w, n, 13 + a), hi = header_int(w, n, 16 + a);
+            uint64_t span = hi >= lo ? (uint64_t)(hi - lo) + 1 : 1;
+            int64_t cell = lo + (int64_t)((n ? w[(40 + 3 * k + a) % n] : 0u) % span);
+            cells[3 * k + a] = (int32_t)cell;
+            rays[k].origin[a] = (float)lo - 3.0f - (float)((k + a) % 3);
+            rays[k].dir[a] = (float)cell + 0.5f - rays[k].origin[a];
+        }
+        if (k & 1) rays[k].dir[k % 3] = 0.0f;
+        rays[k].t_max = INFINITY;
+    }
+    dv_trace_blob_checked_first(&b, rays, 8, hits, &found);
+    dv_trace_blob_checked_any(&b, rays, 8, any, &found);
+    dv_trace_blob_checked_lookup(&b, cells, 8, values, &found);
+    for (k = 0; k < 8; k++) {
+        if (any[k] != hits[k].hit) abort();
+        if (hits[k].hit)
+            for (a = 0; a < 3; a++)
+                if (hits[k].cell[a] < header_int(w, n, 13 + a) || hits[k].cell[a] > header_int(w, n, 16 + a)) abort();
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     size_t n = size / 4, i;
@@ -76,6 +123,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!w) return 0;
     for (i = 0; i < n; i++) w[i] = word_at(data + 4 * i);
     if (dacvox_blob_validate(w, n, NULL) != DACVOX_OK) {
+        probe_checked(w, n);
         free(w);
         return 0;
     }
