@@ -247,6 +247,13 @@ int main(void)
     if (st != DACVOX_OK) return tu_finish("test_gpu_checked");
     printf("GPU: %s\n", dacvox_gpu_describe(g.gpu));
     for (p = 0; p < PROGRAMS; p++) g.program[p] = tg_program(g.gpu, PROGRAM_NAMES[p], PROGRAM_DEFINES[p]);
+    { /* the other checked combinations compile */
+        static const char *const more[] = {"#define DACVOX_BOUNDS_CHECK 1\n#define DACVOX_SVDAG32 1\n",
+                                           "#define DACVOX_BOUNDS_CHECK 1\nuniform uint blob_words;\n"
+                                           "#define DACVOX_BUFFER_WORDS blob_words\n"};
+        size_t i;
+        for (i = 0; i < sizeof more / sizeof more[0]; i++) dacvox_gpu_program_destroy(tg_program(g.gpu, more[i], more[i]));
+    }
     if (tu_failures == 0) {
         generated(&g, DACVOX_GEN_MENGER, 0, 2, 1);
         generated(&g, DACVOX_GEN_TERRAIN, 20, 0, 2);
