@@ -14,56 +14,11 @@
 #ifdef DACVOX_NO_GPU
 int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (no EGL or OSMesa found)"); }
 #else
-#include "dacvox_gpu.h"
+#include "test_gpu_shader.h"
 
 #include <stdio.h>
 
 #define RAYS 10000
-#define GROUP 64
-#define ANSWER_WORDS 9
-#define QUERY_WORDS 8
-
-static const char *const SHADER_HEAD =
-    "#version 430\n"
-    "layout(local_size_x = 64) in;\n"
-    "layout(std430, binding = 0) readonly buffer Scene { uint words[]; } scene;\n"
-    "layout(std430, binding = 1) readonly buffer Queries { uint q[]; };\n"
-    "layout(std430, binding = 2) writeonly buffer Answers { uint answer[]; };\n"
-    "uniform uint query_count;\n"
-    "uniform uint query_kind; /* 0 first hit, 1 any hit, 2 lookup */\n"
-    "#define DACVOX_BUFFER scene.words\n";
-
-static const char *const SHADER_MAIN =
-    "\nvoid main()\n"
-    "{\n"
-    "#ifdef DACVOX_SHARED_LEVELS\n"
-    "    dacvox_load_levels();\n"
-    "#endif\n"
-    "    uint i = gl_GlobalInvocationID.x;\n"
-    "    uint at = 8u * i, out_at = 9u * i;\n"
-    "    if (i >= query_count) return;\n"
-    "    if (query_kind == 2u) {\n"
-    "        answer[out_at] = dacvox_lookup(ivec3(int(q[at]), int(q[at + 1u]), int(q[at + 2u])));\n"
-    "        return;\n"
-    "    }\n"
-    "    vec3 o = vec3(uintBitsToFloat(q[at]), uintBitsToFloat(q[at + 1u]), uintBitsToFloat(q[at + 2u]));\n"
-    "    vec3 d = vec3(uintBitsToFloat(q[at + 3u]), uintBitsToFloat(q[at + 4u]), uintBitsToFloat(q[at + 5u]));\n"
-    "    float t_max = uintBitsToFloat(q[at + 6u]);\n"
-    "    if (query_kind == 1u) {\n"
-    "        answer[out_at] = dacvox_any_hit(o, d, t_max) ? 1u : 0u;\n"
-    "        return;\n"
-    "    }\n"
-    "    dacvox_hit h = dacvox_first_hit(o, d, t_max);\n"
-    "    answer[out_at] = h.hit;\n"
-    "    answer[out_at + 1u] = floatBitsToUint(h.t);\n"
-    "    answer[out_at + 2u] = uint(h.cell.x);\n"
-    "    answer[out_at + 3u] = uint(h.cell.y);\n"
-    "    answer[out_at + 4u] = uint(h.cell.z);\n"
-    "    answer[out_at + 5u] = uint(h.normal.x);\n"
-    "    answer[out_at + 6u] = uint(h.normal.y);\n"
-    "    answer[out_at + 7u] = uint(h.normal.z);\n"
-    "    answer[out_at + 8u] = h.color;\n"
-    "}\n";
 
 enum { BLOB, BLOB_SHARED, SVDAG32, PROGRAMS };
 static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob", "blob, shared-memory levels", "svdag32"};
@@ -75,41 +30,10 @@ typedef struct gpu_state {
     uint64_t rays, bit_equal_t, hits;
 } gpu_state;
 
-/* Runs query_kind over n queries (QUERY_WORDS words each) against words on program p; the
- * answers (ANSWER_WORDS words each) into out. */
 static int gpu_run(gpu_state *g, int p, const uint32_t *words, size_t num_words, const uint32_t *queries, size_t n,
                    uint32_t kind, uint32_t *out)
 {
-    dacvox_gpu_buffer *b[3] = {NULL, NULL, NULL};
-    dacvox_error err;
-    dacvox_status st;
-    st = dacvox_gpu_buffer_create(g->gpu, words, num_words * 4, &b[0], &err);
-    if (st == DACVOX_OK) st = dacvox_gpu_buffer_create(g->gpu, queries, n * QUERY_WORDS * 4, &b[1], &err);
-    if (st == DACVOX_OK) st = dacvox_gpu_buffer_create(g->gpu, NULL, n * ANSWER_WORDS * 4, &b[2], &err);
-    if (st == DACVOX_OK) st = dacvox_gpu_set_uint(g->program[p], "query_count", (uint32_t)n, &err);
-    if (st == DACVOX_OK) st = dacvox_gpu_set_uint(g->program[p], "query_kind", kind, &err);
-    if (st == DACVOX_OK)
-        st = dacvox_gpu_dispatch(g->program[p], b, 3, (uint32_t)((n + GROUP - 1) / GROUP), 1, 1, NULL, &err);
-    if (st == DACVOX_OK) st = dacvox_gpu_buffer_read(b[2], 0, out, n * ANSWER_WORDS * 4, &err);
-    if (st != DACVOX_OK) fprintf(stderr, "gpu: %s\n", err.message);
-    dacvox_gpu_buffer_destroy(b[0]);
-    dacvox_gpu_buffer_destroy(b[1]);
-    dacvox_gpu_buffer_destroy(b[2]);
-    return st == DACVOX_OK;
-}
-
-static uint32_t float_bits(float f)
-{
-    uint32_t u;
-    memcpy(&u, &f, sizeof u);
-    return u;
-}
-
-static float bits_float(uint32_t u)
-{
-    float f;
-    memcpy(&f, &u, sizeof f);
-    return f;
+    return tg_run(g->gpu, g->program[p], words, num_words, queries, n, kind, out);
 }
 
 /* The structure one program traces, with the CPU's answers for it. */
@@ -154,17 +78,17 @@ static void compare(gpu_state *g, const target *t, const dacvox_ray *rays, size_
     if (!q || !ans || !hits || !flags) goto done;
     for (i = 0; i < n; i++) {
         for (a = 0; a < 3; a++) {
-            q[QUERY_WORDS * i + a] = float_bits(rays[i].origin[a]);
-            q[QUERY_WORDS * i + 3 + a] = float_bits(rays[i].dir[a]);
+            q[QUERY_WORDS * i + a] = tg_float_bits(rays[i].origin[a]);
+            q[QUERY_WORDS * i + 3 + a] = tg_float_bits(rays[i].dir[a]);
         }
-        q[QUERY_WORDS * i + 6] = float_bits(rays[i].t_max);
+        q[QUERY_WORDS * i + 6] = tg_float_bits(rays[i].t_max);
     }
     cpu_first(t, rays, n, hits);
     CHECK(gpu_run(g, t->program, t->words, t->num_words, q, n, 0, ans));
     for (i = 0; i < n; i++) {
         const uint32_t *r = ans + ANSWER_WORDS * i;
         const dacvox_hit *h = &hits[i];
-        float gt = bits_float(r[1]);
+        float gt = tg_bits_float(r[1]);
         int same = r[0] == h->hit && r[8] == h->color && tt_t_close(gt, h->t);
         for (a = 0; a < 3; a++)
             same = same && (int32_t)r[2 + a] == h->cell[a] && (int32_t)r[5 + a] == h->normal[a];
@@ -177,7 +101,7 @@ static void compare(gpu_state *g, const target *t, const dacvox_ray *rays, size_
                     rays[i].origin[1], rays[i].origin[2], rays[i].dir[0], rays[i].dir[1], rays[i].dir[2], h->hit,
                     h->t, h->cell[0], h->cell[1], h->cell[2], h->normal[0], h->normal[1], h->normal[2], h->color,
                     r[0], gt, (int)r[2], (int)r[3], (int)r[4], (int)r[5], (int)r[6], (int)r[7], r[8]);
-        if (same && h->hit && float_bits(gt) != float_bits(h->t)) t_off++;
+        if (same && h->hit && tg_float_bits(gt) != tg_float_bits(h->t)) t_off++;
         g->hits += h->hit;
     }
     g->rays += n;
@@ -359,7 +283,6 @@ int main(void)
     dacvox_error err;
     dacvox_status st;
     const char *dir = tu_corpus_dir();
-    char log[4096];
     int p;
 
     memset(&g, 0, sizeof g);
@@ -370,15 +293,7 @@ int main(void)
     CHECK_STATUS(st, DACVOX_OK);
     if (st != DACVOX_OK) return tu_finish("test_gpu_traverse");
     printf("GPU: %s\n", dacvox_gpu_describe(g.gpu));
-    for (p = 0; p < PROGRAMS; p++) {
-        const char *src[4];
-        src[0] = SHADER_HEAD;
-        src[1] = PROGRAM_DEFINES[p];
-        src[2] = dacvox_gpu_glsl_source();
-        src[3] = SHADER_MAIN;
-        st = dacvox_gpu_program_create(g.gpu, src, 4, &g.program[p], log, sizeof log, &err);
-        CHECK_MSG(st == DACVOX_OK, "%s: %s\n%s", PROGRAM_NAMES[p], err.message, log);
-    }
+    for (p = 0; p < PROGRAMS; p++) g.program[p] = tg_program(g.gpu, PROGRAM_NAMES[p], PROGRAM_DEFINES[p]);
     if (tu_failures == 0) {
         generated(&g, DACVOX_GEN_MENGER, 0, 3, 1, 1);
         generated(&g, DACVOX_GEN_SPHERE, 21, 0, 2, 1);
