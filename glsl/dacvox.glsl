@@ -21,12 +21,17 @@
  *                         dacvox_load_levels() (it contains a barrier) before tracing.
  *   DACVOX_SVDAG32        trace a Kampe SVDAG32 buffer (libdacvox's baseline, baseline.h) with the
  *                         same skeleton instead of a .dacvox blob (benchmarks).
+ *   DACVOX_THESIS         trace the 2024 thesis's DAC layout (one DAC over the thesis word array,
+ *                         in a header: dv_thesis_trace_build, baseline.h) the same way (benchmarks).
  *
  * The blob must have passed dacvox_blob_validate (dacvox_blob_read_file does it): then every
  * read stays inside it and every loop is bounded.
  */
 #ifndef DACVOX_GLSL_INCLUDED
 #define DACVOX_GLSL_INCLUDED
+#if defined(DACVOX_SVDAG32) && defined(DACVOX_THESIS)
+#error "dacvox.glsl: DACVOX_SVDAG32 and DACVOX_THESIS select different buffers; define one"
+#endif
 
 /* ================================ language bridge ================================ */
 #ifdef DACVOX_C
@@ -126,6 +131,14 @@ uint dacvox_read_u32(uint word) { return DACVOX_BUFFER[word]; }
 #define DVT_SVDAG32_ORIGIN 3u
 #define DVT_SVDAG32_BBOX_MIN 6u
 #define DVT_SVDAG32_BBOX_MAX 9u
+/* Thesis trace buffer header words (baseline.h's DV_THESIS_TRACE_*). */
+#define DVT_THESIS_LEVELS 0u
+#define DVT_THESIS_DAC_BASE 1u
+#define DVT_THESIS_DAC_WIDTHS_LO 2u
+#define DVT_THESIS_DAC_WIDTHS_HI 3u
+#define DVT_THESIS_ORIGIN 5u
+#define DVT_THESIS_BBOX_MIN 8u
+#define DVT_THESIS_BBOX_MAX 11u
 
 /* Fields of one inner level's descriptor (DVT_LEVEL(k, field)). */
 #define DVT_L_RANK 0u        /* child-mask rank directory base */
@@ -158,12 +171,18 @@ struct dvt_scene {
     dvt_ivec3 org;      /* root cube's minimum corner, world cells */
     dvt_ivec3 bmin;     /* inclusive bounding box of the voxels */
     dvt_ivec3 bmax;
+#ifdef DACVOX_THESIS
+    dvt_uint dac;       /* thesis: the word array's DAC (level 0's first word, widths) */
+    dvt_uint dac_wlo;
+    dvt_uint dac_whi;
+#endif
 };
 DVT_TYPEDEF(dvt_scene)
 
 /* An inner node: its child mask (bits 0..7), and the numbers its children are found from.
  *   blob:    a = child-mask rank base, b = unique rank base, bits 8..15 of mask the unique mask;
- *   SVDAG32: a = the node's word.
+ *   SVDAG32: a = the node's word;
+ *   thesis:  a = the node's word index in the thesis array (its header is DAC value a).
  * All of it is read at once when the node is reached, even though a ray leaves up to a third of
  * the nodes it visits through empty children only: the reads depend on the node index alone, so
  * they overlap, and entering a child then costs one memory latency (the pointer), as in SVDAG32. */
@@ -276,6 +295,24 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
     l.whi = 0u;
     return l;
 }
+#elif defined(DACVOX_THESIS)
+/* One DAC for every level: its descriptor comes with the scene (no read). */
+DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
+{
+    dvt_level l;
+    DVT_UNUSED(buf);
+    l.k = k;
+    l.rank = 0u;
+    l.urank = 0u;
+    l.unique = 0u;
+    l.first_unique = 0u;
+    l.dac = s.dac;
+    l.wlo = s.dac_wlo;
+    l.whi = s.dac_whi;
+    return l;
+}
+/* the DAC's level table lies backwards before its base (header words: uniform, cached) */
+#define DVT_DAC_LEVEL_OFFSET(l, d) DVT_READ_HDR((l).dac - 3u - (d))
 #elif defined(DACVOX_C) || defined(DACVOX_SHARED_LEVELS)
 /* from the table (C: filled once per blob; GLSL: shared memory) */
 DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
@@ -471,6 +508,79 @@ DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
     f.c1 = 0u;
     return f;
 }
+#elif defined(DACVOX_THESIS)
+/* The thesis layout seen through its DAC: node at word index v has header DAC(v) = mask |
+ * colour << 8 and child pointers DAC(v + 1 + k). Its depth-(L-1) nodes are the skeleton's 2^3
+ * leaves (mask = occupancy of their unit cells); a hit cell's colour is the header of its unit
+ * leaf, read only at the hit. */
+DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
+{
+    dvt_scene s;
+    s.levels = DVT_READ_HDR(DVT_THESIS_LEVELS);
+    s.inner = s.levels > 1u ? s.levels - 1u : 0u; /* the builder refuses L = 1 */
+    s.leaf_log2 = 1u;
+    s.kind = DVT_LEAF_COLOR2; /* colour 2^3, read by the thesis readers below */
+    s.leaves = 0u;
+    s.root = 0u;
+    s.dir = 0u;
+    s.dir_words = 0u;
+    s.org.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN));
+    s.org.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN + 1u));
+    s.org.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN + 2u));
+    s.bmin.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MIN));
+    s.bmin.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MIN + 1u));
+    s.bmin.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MIN + 2u));
+    s.bmax.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX));
+    s.bmax.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX + 1u));
+    s.bmax.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX + 2u));
+    s.dac = DVT_READ_HDR(DVT_THESIS_DAC_BASE);
+    s.dac_wlo = DVT_READ_HDR(DVT_THESIS_DAC_WIDTHS_LO);
+    s.dac_whi = DVT_READ_HDR(DVT_THESIS_DAC_WIDTHS_HI);
+    return s;
+}
+
+/* Node at word index v: its header through the DAC (inner nodes have colour 0). */
+DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
+{
+    dvt_node n;
+    n.mask = dvt_dac_get(DVT_BUF_ARG lv, v) & 0xFFu;
+    n.a = v;
+    n.b = 0u;
+    return n;
+}
+
+DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
+{
+    DVT_UNUSED(s);
+    return dvt_fetch_node(DVT_BUF_ARG lv, 0u);
+}
+
+/* Child c's word index: the pointer after the header, one DAC access. */
+DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
+{
+    return dvt_dac_get(DVT_BUF_ARG lv, n.a + 1u + DVT_POPCOUNT8(n.mask & ((1u << c) - 1u)));
+}
+
+/* The depth-(L-1) node at word index v as a 2^3 leaf: lo = its mask, c0 = v (for the colour). */
+DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
+{
+    dvt_leaf f;
+    f.lo = dvt_dac_get(DVT_BUF_ARG dvt_level_get(DVT_BUF_ARG s, 0u), v) & 0xFFu;
+    f.hi = 0u;
+    f.c0 = v;
+    f.c1 = 0u;
+    return f;
+}
+
+/* Palette index of occupied cell u of leaf f: the header of its unit leaf (pointer k of the
+ * node, k = the cell's rank in the mask) is colour << 8. Two DAC accesses, at the hit only. */
+DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 u)
+{
+    dvt_level lv = dvt_level_get(DVT_BUF_ARG s, 0u);
+    dvt_uint cell = u.x + 2u * u.y + 4u * u.z;
+    dvt_uint leaf = dvt_dac_get(DVT_BUF_ARG lv, f.c0 + 1u + DVT_POPCOUNT8(f.lo & ((1u << cell) - 1u)));
+    return (dvt_dac_get(DVT_BUF_ARG lv, leaf) >> 8) & 0xFFu;
+}
 #else
 DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
 {
@@ -578,6 +688,7 @@ DVT_FN dvt_uint dvt_leaf_cell_bit(dvt_uint leaf_log2, dvt_leaf f, dvt_uvec3 u)
     }
 }
 
+#ifndef DACVOX_THESIS /* the thesis layout has its own, with its readers */
 /* Palette index of occupied cell u (1 in geometry-only scenes). */
 DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 u)
 {
@@ -594,6 +705,7 @@ DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 
     DVT_UNUSED(buf);
     return 1u;
 }
+#endif
 
 /* ==================================== rays ==================================== */
 /* The rules (glsl/README.md): a ray o + t * d in world cells is first made relative to the

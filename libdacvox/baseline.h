@@ -43,6 +43,18 @@
  *   2^3 leaf becomes one node at depth L - 1 whose mask is its non-empty cells and whose
  *   children are the unit leaves of their colours); both give the same words whenever they
  *   have the same L (they differ only for scenes of side <= 2, where a side-2 DAG has L = 2).
+ *
+ * ---- thesis trace buffer (what glsl/dacvox.glsl's DACVOX_THESIS mode traces) ----
+ *   One uint32 buffer: a DV_THESIS_TRACE_HEADER_WORDS-word header, then the thesis DAC's words
+ *   (dv_thesis_dac.words, dac.h layout: its level table and self-description first):
+ *     [0] L (0: empty scene, nothing else is read); L >= 2
+ *     [1] the DAC's base in this buffer (= DV_THESIS_TRACE_HEADER_WORDS + dv_dac_desc.base)
+ *     [2] widths_lo, [3] widths_hi: the DAC's chunk widths (dv_dac_desc)
+ *     [4] the DAC's count: words of the thesis array
+ *     [5..7] origin, [8..10] bbox min, [11..13] bbox max (int32 bits, as SVDAG32's header)
+ *   The traversal reads node header v as DAC value v and child pointer k as DAC value v + 1 + k:
+ *   exactly the thesis's access, every word through the DAC. Depth L-1 nodes serve as 2^3 leaves
+ *   (mask = their unit cells); a hit cell's colour is its unit leaf's header >> 8.
  */
 #ifndef DACVOX_BASELINE_H
 #define DACVOX_BASELINE_H
@@ -101,6 +113,8 @@ typedef struct dv_thesis {
     size_t word_count;
     uint32_t levels;         /* L: root side 2^L, unit leaves at depth L; 0 when empty */
     int32_t origin[3];
+    int32_t bbox_min[3];     /* inclusive bounding box of the voxels (the DAG's; not stored in the array) */
+    int32_t bbox_max[3];
     uint64_t voxel_count;
     uint32_t inner_nodes;    /* stored nodes with children */
     uint32_t leaf_nodes;     /* stored unit-voxel leaves (= distinct colours) */
@@ -126,6 +140,8 @@ typedef struct dv_thesis_dac {
     dv_dac_plan plan;        /* the level widths used and their exact size */
     uint32_t levels;         /* copied from the thesis header */
     int32_t origin[3];
+    int32_t bbox_min[3];     /* copied from the thesis layout */
+    int32_t bbox_max[3];
     uint64_t voxel_count;
 } dv_thesis_dac;
 
@@ -144,5 +160,40 @@ uint32_t dv_thesis_dac_word(const dv_thesis_dac *d, uint32_t i);
 /* As dv_thesis_decode, every word read through the DAC. */
 dacvox_status dv_thesis_dac_decode(const dv_thesis_dac *d, const dacvox_allocator *a, dacvox_voxel **voxels,
                                    size_t *count, dacvox_error *err);
+
+/* ---- the thesis DAC as one traversal buffer (baseline_thesis_trace.c) ---- */
+#define DV_THESIS_TRACE_HEADER_WORDS 14u
+#define DV_THESIS_TRACE_LEVELS 0
+#define DV_THESIS_TRACE_DAC_BASE 1
+#define DV_THESIS_TRACE_DAC_WIDTHS_LO 2
+#define DV_THESIS_TRACE_DAC_WIDTHS_HI 3
+#define DV_THESIS_TRACE_DAC_COUNT 4
+#define DV_THESIS_TRACE_ORIGIN 5
+#define DV_THESIS_TRACE_BBOX_MIN 8
+#define DV_THESIS_TRACE_BBOX_MAX 11
+/* Thesis arrays above this many words are not built for tracing by the bench (1 GiB of array
+ * before its DAC: unit-voxel leaves make the array several times the blob's size). */
+#define DV_THESIS_TRACE_MAX_WORDS ((uint64_t)1 << 28)
+
+typedef struct dv_thesis_trace {
+    const dacvox_allocator *a;
+    uint32_t *words;         /* [word_count]: header, then the DAC */
+    size_t word_count;
+    uint64_t thesis_words;   /* words of the thesis array (the DAC's count) */
+} dv_thesis_trace;
+
+/* Exact word count of dv_thesis_build(dag) without building it (0 for an empty or unsuitable
+ * DAG): one pass over the DAG's masks and leaves. */
+uint64_t dv_thesis_word_count(const dv_dag *dag);
+/* The trace buffer of a thesis DAC (INVALID_ARGUMENT for L = 1, which only a side-1 DAG of a
+ * side-2 scene gives: build from a leaf side 2 DAG). An empty scene gives the header alone, L = 0.
+ * LIMIT past 2^32 - 1 words. On failure *out is zeroed. */
+dacvox_status dv_thesis_trace_build(const dv_thesis_dac *d, const dacvox_allocator *a, dv_thesis_trace *out,
+                                    dacvox_error *err);
+/* dv_thesis_build, dv_thesis_dac_build (optimal widths) and dv_thesis_trace_build in one: the
+ * intermediate arrays are freed. */
+dacvox_status dv_thesis_trace_from_dag(const dv_dag *dag, const dacvox_allocator *a, dv_thesis_trace *out,
+                                       dacvox_error *err);
+void dv_thesis_trace_free(dv_thesis_trace *t); /* safe on a zeroed or freed structure */
 
 #endif

@@ -164,6 +164,8 @@ dacvox_status dv_thesis_build(const dv_dag *dag, const dacvox_allocator *a, dv_t
     out->word_count = (size_t)l.next;
     out->levels = dag->levels;
     memcpy(out->origin, dag->origin, sizeof out->origin);
+    memcpy(out->bbox_min, dag->bbox_min, sizeof out->bbox_min);
+    memcpy(out->bbox_max, dag->bbox_max, sizeof out->bbox_max);
     out->voxel_count = dag->voxel_count;
     out->inner_nodes = l.inner;
     out->leaf_nodes = l.leaves;
@@ -348,6 +350,8 @@ dacvox_status dv_thesis_dac_build(const dv_thesis *t, unsigned fixed_width, cons
     out->plan = plan;
     out->levels = t->levels;
     memcpy(out->origin, t->origin, sizeof out->origin);
+    memcpy(out->bbox_min, t->bbox_min, sizeof out->bbox_min);
+    memcpy(out->bbox_max, t->bbox_max, sizeof out->bbox_max);
     out->voxel_count = t->voxel_count;
     return DACVOX_OK;
 }

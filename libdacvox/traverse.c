@@ -1,4 +1,4 @@
-/* Public ray queries (dacvox/traverse.h) and the SVDAG32 baseline's entry points: argument
+/* Public ray queries (dacvox/traverse.h) and the SVDAG32 and thesis baselines' entry points: argument
  * checks, then the fast or the counting instantiation of the shared traversal. */
 #include "traverse.h"
 
@@ -32,6 +32,9 @@ static const loops blob_counted = {dv_trace_blob_counted_first, dv_trace_blob_co
 static const loops svdag32_fast = {dv_trace_svdag32_first, dv_trace_svdag32_any, dv_trace_svdag32_lookup};
 static const loops svdag32_counted = {dv_trace_svdag32_counted_first, dv_trace_svdag32_counted_any,
                                       dv_trace_svdag32_counted_lookup};
+static const loops thesis_fast = {dv_trace_thesis_first, dv_trace_thesis_any, dv_trace_thesis_lookup};
+static const loops thesis_counted = {dv_trace_thesis_counted_first, dv_trace_thesis_counted_any,
+                                     dv_trace_thesis_counted_lookup};
 
 typedef enum query { FIRST, ANY, LOOKUP } query;
 
@@ -149,4 +152,31 @@ dacvox_status dv_svdag32_trace_lookups(const dv_svdag32 *s, const int32_t *cells
                                        dacvox_trace_stats *stats)
 {
     return run_svdag32(s, LOOKUP, cells, count, values, stats);
+}
+
+/* ---- thesis DAC ---- */
+
+static dacvox_status run_thesis(const dv_thesis_trace *t, query q, const void *in, size_t count, void *out,
+                                dacvox_trace_stats *stats)
+{
+    if (!t) return DACVOX_ERROR_INVALID_ARGUMENT;
+    return run(t->word_count ? t->words : NULL, NULL, &thesis_fast, &thesis_counted, q, in, count, out, stats, NULL);
+}
+
+dacvox_status dv_thesis_trace_first_hits(const dv_thesis_trace *t, const dacvox_ray *rays, size_t count,
+                                         dacvox_hit *hits, dacvox_trace_stats *stats)
+{
+    return run_thesis(t, FIRST, rays, count, hits, stats);
+}
+
+dacvox_status dv_thesis_trace_any_hits(const dv_thesis_trace *t, const dacvox_ray *rays, size_t count,
+                                       uint8_t *occluded, dacvox_trace_stats *stats)
+{
+    return run_thesis(t, ANY, rays, count, occluded, stats);
+}
+
+dacvox_status dv_thesis_trace_lookups(const dv_thesis_trace *t, const int32_t *cells, size_t count, uint8_t *values,
+                                      dacvox_trace_stats *stats)
+{
+    return run_thesis(t, LOOKUP, cells, count, values, stats);
 }

@@ -4,7 +4,9 @@
  *   traverse_blob_counted.c    .dacvox blob, counts reads  dv_trace_blob_counted_*
  *   traverse_svdag32.c         Kampe SVDAG32 baseline      dv_trace_svdag32_*
  *   traverse_svdag32_counted.c                             dv_trace_svdag32_counted_*
- * and the SVDAG32 entry points benchmarks compare against (traverse.c). */
+ *   traverse_thesis.c          the thesis DAC baseline     dv_trace_thesis_*
+ *   traverse_thesis_counted.c                              dv_trace_thesis_counted_*
+ * and the SVDAG32 and thesis entry points benchmarks compare against (traverse.c). */
 #ifndef DACVOX_TRAVERSE_INTERNAL_H
 #define DACVOX_TRAVERSE_INTERNAL_H
 
@@ -37,6 +39,8 @@ DV_TRACE_DECLARE(dv_trace_blob);
 DV_TRACE_DECLARE(dv_trace_blob_counted);
 DV_TRACE_DECLARE(dv_trace_svdag32);
 DV_TRACE_DECLARE(dv_trace_svdag32_counted);
+DV_TRACE_DECLARE(dv_trace_thesis);
+DV_TRACE_DECLARE(dv_trace_thesis_counted);
 
 /* ---- the SVDAG32 baseline (bench and tests): the same skeleton over its words ----
  * s must come from dv_svdag32_build (the array is trusted: it has no validator). Same
@@ -47,5 +51,15 @@ dacvox_status dv_svdag32_trace_any_hits(const dv_svdag32 *s, const dacvox_ray *r
                                         uint8_t *occluded, dacvox_trace_stats *stats);
 dacvox_status dv_svdag32_trace_lookups(const dv_svdag32 *s, const int32_t *cells, size_t count, uint8_t *values,
                                        dacvox_trace_stats *stats);
+
+/* ---- the thesis DAC baseline: the same skeleton, every word through the DAC ----
+ * t must come from dv_thesis_trace_build (trusted, no validator). Same contracts; colours are
+ * the palette indices baked into the thesis leaves. */
+dacvox_status dv_thesis_trace_first_hits(const dv_thesis_trace *t, const dacvox_ray *rays, size_t count,
+                                         dacvox_hit *hits, dacvox_trace_stats *stats);
+dacvox_status dv_thesis_trace_any_hits(const dv_thesis_trace *t, const dacvox_ray *rays, size_t count,
+                                       uint8_t *occluded, dacvox_trace_stats *stats);
+dacvox_status dv_thesis_trace_lookups(const dv_thesis_trace *t, const int32_t *cells, size_t count, uint8_t *values,
+                                      dacvox_trace_stats *stats);
 
 #endif

@@ -5,6 +5,7 @@
  *   #define DVT_PREFIX dv_trace_blob   (names: DVT_PREFIX##_first, _any, _lookup)
  *   #define DVT_COUNT 1                (optional: count reads and steps in the dvt_buf)
  *   #define DACVOX_SVDAG32 1           (optional: the SVDAG32 format instead of the blob)
+ *   #define DACVOX_THESIS 1            (optional: the thesis DAC trace buffer instead)
  *   #include "traverse_shared.h"
  */
 #ifndef DACVOX_TRAVERSE_SHARED_H

@@ -4,7 +4,8 @@
  *     the crossing times of the documented rule (glsl/README.md) and x-before-y-before-z ties;
  *   - ray sets that stress it: origins around and inside the box, axis-aligned, lattice
  *     (through edges and corners), grazing, subnormal, on faces, aimed at voxels;
- *   - tt_check_scene: one voxel set in every blob layout and as SVDAG32, against the walk.
+ *   - tt_check_scene: one voxel set in every blob layout, as SVDAG32 and as the thesis DAC,
+ *     against the walk (and the thesis DAC's hits bit for bit against the colour blob's).
  * Header-only (static inline) so every test executable can take what it needs. */
 #ifndef DACVOX_TEST_TRAVERSE_REF_H
 #define DACVOX_TEST_TRAVERSE_REF_H
@@ -309,6 +310,7 @@ typedef struct tt_checker {
     int32_t *cells;
     uint8_t *values;
     size_t num_cells;
+    dacvox_hit *blob_got;   /* the default colour blob's first hits (NULL: not traced) */
 } tt_checker;
 
 static inline void tt_check_answers(tt_checker *c, const char *what, int geometry, const dacvox_trace_stats *st)
@@ -415,7 +417,44 @@ static inline void tt_run_svdag32(tt_checker *c, double *reads_per_ray)
     dv_svdag32_free(&sv);
 }
 
-/* all: every layout; else the two defaults (colour and geometry 2^3) and SVDAG32. */
+/* The thesis DAC (from the colour DAG with 2^3 leaves): against the walk, and its first hits
+ * equal to the colour blob's in every field, t bit for bit. */
+static inline void tt_run_thesis(tt_checker *c, double *reads_per_ray)
+{
+    dacvox_dag *dag = tt_build_dag(c->name, c->v, c->n, 0, 2);
+    dv_thesis_trace th;
+    dacvox_trace_stats st;
+    dacvox_error err;
+    size_t i, differ = 0;
+    CHECK(dag != NULL);
+    if (!dag) return;
+    CHECK_STATUS(dv_thesis_trace_from_dag(dag, NULL, &th, &err), DACVOX_OK);
+    CHECK(th.thesis_words == dv_thesis_word_count(dag)); /* the bench's size check predicts it */
+    dacvox_dag_destroy(dag);
+    if (!th.words) return;
+    memset(&st, 0, sizeof st);
+    CHECK_STATUS(dv_thesis_trace_first_hits(&th, c->dray, TT_RAYS, c->got, NULL), DACVOX_OK);
+    tt_check_answers(c, "thesis", 0, NULL);
+    if (c->blob_got) {
+        for (i = 0; i < TT_RAYS; i++)
+            if (memcmp(&c->got[i], &c->blob_got[i], sizeof c->got[i]) != 0 && differ++ < 3)
+                fprintf(stderr, "%s / thesis: ray %lu: hit %u t=%.9g c %u, blob: hit %u t=%.9g c %u\n", c->name,
+                        (unsigned long)i, c->got[i].hit, c->got[i].t, c->got[i].color, c->blob_got[i].hit,
+                        c->blob_got[i].t, c->blob_got[i].color);
+        CHECK_MSG(differ == 0, "%s / thesis: %lu of %d first hits differ from the colour blob's", c->name,
+                  (unsigned long)differ, TT_RAYS);
+    }
+    CHECK_STATUS(dv_thesis_trace_first_hits(&th, c->dray, TT_RAYS, c->got, &st), DACVOX_OK);
+    tt_check_answers(c, "thesis", 0, &st);
+    *reads_per_ray = (double)st.reads / TT_RAYS;
+    CHECK_STATUS(dv_thesis_trace_any_hits(&th, c->dray, TT_RAYS, c->flags, NULL), DACVOX_OK);
+    tt_check_flags(c, "thesis");
+    CHECK_STATUS(dv_thesis_trace_lookups(&th, c->cells, c->num_cells, c->values, NULL), DACVOX_OK);
+    tt_check_lookups(c, "thesis", 0);
+    dv_thesis_trace_free(&th);
+}
+
+/* all: every layout; else the two defaults (colour and geometry 2^3), SVDAG32 and the thesis DAC. */
 static inline void tt_check_scene(const char *name, const dacvox_voxel *v, size_t n, uint64_t seed, int all)
 {
     tt_grid g;
@@ -429,11 +468,12 @@ static inline void tt_check_scene(const char *name, const dacvox_voxel *v, size_
     size_t i, hits = 0, vi;
     int64_t x, y, z, cells;
     int32_t root[3];
-    double reads[TT_NUM_VARIANTS + 1];
+    double reads[TT_NUM_VARIANTS + 2];
+    dacvox_hit *blob_got = (dacvox_hit *)malloc(TT_RAYS * sizeof *blob_got);
     dacvox_dag *dag = tt_build_dag(name, v, n, 0, 2);
 
-    CHECK(rays && dray && expect && got && flags && dag && tt_grid_init(&g, v, n));
-    if (!rays || !dray || !expect || !got || !flags || !dag || !g.cells) return;
+    CHECK(rays && dray && expect && got && flags && blob_got && dag && tt_grid_init(&g, v, n));
+    if (!rays || !dray || !expect || !got || !flags || !blob_got || !dag || !g.cells) return;
     /* every layout of the same cells has the same root corner: the crossing times' reference */
     dacvox_dag_origin(dag, root);
     dacvox_dag_destroy(dag);
@@ -488,12 +528,22 @@ static inline void tt_check_scene(const char *name, const dacvox_voxel *v, size_
     c.expect = expect;
     c.got = got;
     c.flags = flags;
+    c.blob_got = NULL;
     memset(reads, 0, sizeof reads);
     for (vi = 0; vi < TT_NUM_VARIANTS; vi++)
-        if (all || vi == 0 || vi == 4) tt_run_blob(&c, &TT_VARIANTS[vi], &reads[vi]);
+        if (all || vi == 0 || vi == 4) {
+            tt_run_blob(&c, &TT_VARIANTS[vi], &reads[vi]);
+            if (vi == 0) { /* the default colour blob: the thesis DAC must answer the same */
+                memcpy(blob_got, got, TT_RAYS * sizeof *got);
+                c.blob_got = blob_got;
+            }
+        }
     tt_run_svdag32(&c, &reads[TT_NUM_VARIANTS]);
-    printf("%-24s %8lu voxels, %5lu/%d hits; reads/ray: colour 2^3 %.1f, geometry 2^3 %.1f, svdag32 %.1f\n",
-           name, (unsigned long)n, (unsigned long)hits, TT_RAYS, reads[0], reads[4], reads[TT_NUM_VARIANTS]);
+    tt_run_thesis(&c, &reads[TT_NUM_VARIANTS + 1]);
+    printf("%-24s %8lu voxels, %5lu/%d hits; reads/ray: colour 2^3 %.1f, geometry 2^3 %.1f, svdag32 %.1f, "
+           "thesis DAC %.1f\n",
+           name, (unsigned long)n, (unsigned long)hits, TT_RAYS, reads[0], reads[4], reads[TT_NUM_VARIANTS],
+           reads[TT_NUM_VARIANTS + 1]);
     free(c.cells);
     free(c.values);
     tt_grid_free(&g);
@@ -501,6 +551,7 @@ static inline void tt_check_scene(const char *name, const dacvox_voxel *v, size_
     free(dray);
     free(expect);
     free(got);
+    free(blob_got);
     free(flags);
 }
 
