@@ -4,7 +4,8 @@
  * hit: flag, cell, colour and normal identical, t within 1e-4 relative (and counted when not
  * bit-equal). Generated scenes and shared-corpus models (skipped when the corpus is absent), in
  * several blob layouts, with the level descriptors read from the blob and from shared memory
- * (DACVOX_SHARED_LEVELS), the SVDAG32 baseline (DACVOX_SVDAG32), any-hit queries and point
+ * (DACVOX_SHARED_LEVELS), the SVDAG32 baseline (DACVOX_SVDAG32), the thesis DAC baseline
+ * (DACVOX_THESIS: every ray's hit equal to the CPU thesis mode's), any-hit queries and point
  * lookups. Skips (77) only when no OpenGL 4.3 context can be created at all. */
 #include "dacvox/traverse.h"
 #include "harness.h"
@@ -65,9 +66,10 @@ static const char *const SHADER_MAIN =
     "    answer[out_at + 8u] = h.color;\n"
     "}\n";
 
-enum { BLOB, BLOB_SHARED, SVDAG32, PROGRAMS };
-static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob", "blob, shared-memory levels", "svdag32"};
-static const char *const PROGRAM_DEFINES[PROGRAMS] = {"", "#define DACVOX_SHARED_LEVELS 1\n", "#define DACVOX_SVDAG32 1\n"};
+enum { BLOB, BLOB_SHARED, SVDAG32, THESIS, PROGRAMS };
+static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob", "blob, shared-memory levels", "svdag32", "thesis DAC"};
+static const char *const PROGRAM_DEFINES[PROGRAMS] = {"", "#define DACVOX_SHARED_LEVELS 1\n", "#define DACVOX_SVDAG32 1\n",
+                                                      "#define DACVOX_THESIS 1\n"};
 
 typedef struct gpu_state {
     dacvox_gpu *gpu;
@@ -120,23 +122,27 @@ typedef struct target {
     size_t num_words;
     const dacvox_traversal *tr; /* blob programs */
     const dv_svdag32 *sv;       /* SVDAG32 */
+    const dv_thesis_trace *th;  /* thesis DAC */
 } target;
 
 static void cpu_first(const target *t, const dacvox_ray *rays, size_t n, dacvox_hit *hits)
 {
     if (t->sv) CHECK_STATUS(dv_svdag32_trace_first_hits(t->sv, rays, n, hits, NULL), DACVOX_OK);
+    else if (t->th) CHECK_STATUS(dv_thesis_trace_first_hits(t->th, rays, n, hits, NULL), DACVOX_OK);
     else CHECK_STATUS(dacvox_trace_first_hits(t->tr, rays, n, hits, NULL, NULL), DACVOX_OK);
 }
 
 static void cpu_any(const target *t, const dacvox_ray *rays, size_t n, uint8_t *flags)
 {
     if (t->sv) CHECK_STATUS(dv_svdag32_trace_any_hits(t->sv, rays, n, flags, NULL), DACVOX_OK);
+    else if (t->th) CHECK_STATUS(dv_thesis_trace_any_hits(t->th, rays, n, flags, NULL), DACVOX_OK);
     else CHECK_STATUS(dacvox_trace_any_hits(t->tr, rays, n, flags, NULL, NULL), DACVOX_OK);
 }
 
 static void cpu_lookup(const target *t, const int32_t *cells, size_t n, uint8_t *values)
 {
     if (t->sv) CHECK_STATUS(dv_svdag32_trace_lookups(t->sv, cells, n, values, NULL), DACVOX_OK);
+    else if (t->th) CHECK_STATUS(dv_thesis_trace_lookups(t->th, cells, n, values, NULL), DACVOX_OK);
     else CHECK_STATUS(dacvox_trace_lookups(t->tr, cells, n, values, NULL, NULL), DACVOX_OK);
 }
 
@@ -312,6 +318,22 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         t.sv = &sv;
         compare(g, &t, rays, RAYS, cells, num_cells);
         dv_svdag32_free(&sv);
+    }
+    {
+        dacvox_dag *dag = tt_build_dag(name, v, n, 0, 2);
+        dv_thesis_trace th;
+        target t;
+        CHECK(dag && dv_thesis_trace_from_dag(dag, NULL, &th, NULL) == DACVOX_OK);
+        dacvox_dag_destroy(dag);
+        memset(&t, 0, sizeof t);
+        t.scene = name;
+        t.layout = "thesis DAC";
+        t.program = THESIS;
+        t.words = th.words;
+        t.num_words = th.word_count;
+        t.th = &th;
+        compare(g, &t, rays, RAYS, cells, num_cells);
+        dv_thesis_trace_free(&th);
     }
     printf("%-40s %8lu voxels: compared\n", name, (unsigned long)n);
     free(cells);

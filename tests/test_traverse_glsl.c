@@ -1,6 +1,7 @@
 /* The shared traversal source (glsl/dacvox.glsl) against what it mirrors:
  *   - every layout constant the file copies (for GLSL, where blob_layout.h and baseline.h are
- *     not available) equals the original, and no copy is left unchecked;
+ *     not available: the blob's, SVDAG32's and the thesis trace buffer's) equals the original,
+ *     and no copy is left unchecked (the thesis mode's readers: test_traverse_thesis);
  *   - its readers (rank directory, DAC, child, leaf) give what libdacvox's reference readers
  *     give, for every node, child, pointer and leaf cell of blobs in every layout;
  *   - its point lookup equals dacvox_blob_lookup (and the SVDAG32 one dv_svdag32_lookup) on
@@ -36,13 +37,18 @@ static const constant ORIGINALS[] = {
     {"DVT_SVDAG32_LEVELS", DV_SVDAG32_LEVELS}, {"DVT_SVDAG32_LEAF_DEPTH", DV_SVDAG32_LEAF_DEPTH},
     {"DVT_SVDAG32_ROOT", DV_SVDAG32_ROOT}, {"DVT_SVDAG32_ORIGIN", DV_SVDAG32_ORIGIN},
     {"DVT_SVDAG32_BBOX_MIN", DV_SVDAG32_BBOX_MIN}, {"DVT_SVDAG32_BBOX_MAX", DV_SVDAG32_BBOX_MAX},
+    /* the thesis trace buffer's header, likewise */
+    {"DVT_THESIS_LEVELS", DV_THESIS_TRACE_LEVELS}, {"DVT_THESIS_DAC_BASE", DV_THESIS_TRACE_DAC_BASE},
+    {"DVT_THESIS_DAC_WIDTHS_LO", DV_THESIS_TRACE_DAC_WIDTHS_LO},
+    {"DVT_THESIS_DAC_WIDTHS_HI", DV_THESIS_TRACE_DAC_WIDTHS_HI}, {"DVT_THESIS_ORIGIN", DV_THESIS_TRACE_ORIGIN},
+    {"DVT_THESIS_BBOX_MIN", DV_THESIS_TRACE_BBOX_MIN}, {"DVT_THESIS_BBOX_MAX", DV_THESIS_TRACE_BBOX_MAX},
     /* sizes the public header repeats */
     {"DVT_MAX_INNER", DACVOX_TRAVERSAL_MAX_INNER}, {"DVT_LEVEL_WORDS", DACVOX_TRAVERSAL_LEVEL_WORDS},
 };
 #undef C
 #define NUM_ORIGINALS (sizeof ORIGINALS / sizeof ORIGINALS[0])
 
-/* Every "#define DV_BLOB_* / DVT_SVDAG32_* / DVT_MAX_INNER / DVT_LEVEL_WORDS value" line of the
+/* Every "#define DV_BLOB_* / DVT_SVDAG32_* / DVT_THESIS_* / DVT_MAX_INNER / DVT_LEVEL_WORDS value" line of the
  * file must match an original; every original must be copied. */
 static void check_constants(void)
 {
@@ -58,7 +64,7 @@ static void check_constants(void)
         unsigned long value;
         if (sscanf(line, "#define %63s %li", name, (long *)&value) != 2) continue;
         if (strncmp(name, "DV_BLOB_", 8) != 0 && strncmp(name, "DVT_SVDAG32_", 12) != 0 &&
-            strcmp(name, "DVT_MAX_INNER") != 0 && strcmp(name, "DVT_LEVEL_WORDS") != 0)
+            strncmp(name, "DVT_THESIS_", 11) != 0 && strcmp(name, "DVT_MAX_INNER") != 0 && strcmp(name, "DVT_LEVEL_WORDS") != 0)
             continue;
         for (i = 0; i < NUM_ORIGINALS && strcmp(ORIGINALS[i].name, name) != 0; i++) {}
         CHECK_MSG(i < NUM_ORIGINALS, "glsl/dacvox.glsl copies %s, which this test does not know", name);
