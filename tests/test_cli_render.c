@@ -1,5 +1,5 @@
 /* CLI trace and render: hand-computed rays of a single voxel and of a 2x2x2 cube (t, cell,
- * colour and normal worked out on paper), bad input lines with their line numbers, PNGs read
+ * colour and normal worked out on paper; our blob and --baseline thesis), bad input lines with their line numbers, PNGs read
  * back with libpng (size, pixels of the model in view), and atomic output (no file on failure). */
 #include "harness.h"
 
@@ -84,10 +84,11 @@ typedef struct ray_case {
     int n[3];
 } ray_case;
 
-static void check_rays(const char *file, const ray_case *cases, int count)
+/* baseline: NULL for our blob, else the --baseline name (a colour baseline: same answers). */
+static void check_rays(const char *file, const char *baseline, const ray_case *cases, int count)
 {
     char input[4096] = "";
-    const char *argv[3];
+    const char *argv[5];
     const char *line;
     int i, rc;
     for (i = 0; i < count; i++) {
@@ -97,8 +98,10 @@ static void check_rays(const char *file, const ray_case *cases, int count)
     argv[0] = "dacvox";
     argv[1] = "trace";
     argv[2] = file;
-    rc = run_cli(input, 3, argv);
-    CHECK_MSG(rc == 0, "trace failed: %s", err_text);
+    argv[3] = "--baseline";
+    argv[4] = baseline;
+    rc = run_cli(input, baseline ? 5 : 3, argv);
+    CHECK_MSG(rc == 0, "trace %s failed: %s", baseline ? baseline : "", err_text);
     line = out_text;
     for (i = 0; i < count; i++) {
         double t = -1;
@@ -140,7 +143,8 @@ static void test_trace_single_voxel(void)
     const char *path = path_buf.p;
     dacvox_voxel v = vox(2, 3, 4, 7);
     write_blob(path, &v, 1);
-    check_rays(path, cases, (int)(sizeof cases / sizeof cases[0]));
+    check_rays(path, NULL, cases, (int)(sizeof cases / sizeof cases[0]));
+    check_rays(path, "thesis", cases, (int)(sizeof cases / sizeof cases[0]));
 }
 
 static void test_trace_cube(void)
@@ -164,7 +168,8 @@ static void test_trace_cube(void)
     int i;
     for (i = 0; i < 8; i++) v[i] = vox(i & 1, (i >> 1) & 1, i >> 2, (uint8_t)(1 + i));
     write_blob(path, v, 8);
-    check_rays(path, cases, (int)(sizeof cases / sizeof cases[0]));
+    check_rays(path, NULL, cases, (int)(sizeof cases / sizeof cases[0]));
+    check_rays(path, "thesis", cases, (int)(sizeof cases / sizeof cases[0]));
 }
 
 static void test_trace_bad_lines(void)

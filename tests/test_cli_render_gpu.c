@@ -1,5 +1,5 @@
 /* render --gpu against the CPU renderer: the same camera on generated scenes and corpus models,
- * our blob and SVDAG32, with and without shadows; the images must match closely (mean absolute
+ * our blob, SVDAG32 and the thesis DAC, with and without shadows; the images must match closely (mean absolute
  * difference per channel below 0.5 of 255) and so must the ray counts. Skips (77) when no GL
  * 4.3 context can be made (or the CLI was built without tools/gpu). */
 #include "harness.h"
@@ -76,6 +76,7 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
     cli_ctx ctx = quiet();
     memset(&req, 0, sizeof req);
     req.want_svdag32 = 1;
+    req.want_thesis = 1;
     if (cli_scene_load(&ctx, spec, &req, &s)) {
         CHECK_MSG(0, "cannot load %s", spec);
         return;
@@ -84,6 +85,8 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
     compare(gpu, &s, CLI_OURS, 210.0, 1);
     compare(gpu, &s, CLI_SVDAG32, 30.0, 0);
     compare(gpu, &s, CLI_SVDAG32, 120.0, 1);
+    compare(gpu, &s, CLI_THESIS, 30.0, 0);
+    compare(gpu, &s, CLI_THESIS, 300.0, 1);
     cli_scene_free(&s);
 }
 #endif

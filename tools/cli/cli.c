@@ -25,15 +25,16 @@ static const cli_command commands[] = {
      "                  IN: a .vox file or gen:KIND[:N[:SEED]] (e.g. gen:menger:7, gen:sphere:2048)"},
     {"validate", cli_cmd_validate, "validate FILE.dacvox                          'ok', or the reason it is invalid"},
     {"trace", cli_cmd_trace,
-     "trace FILE [--baseline svdag32] < RAYS     stdin 'ox oy oz dx dy dz' -> '1 t x y z c nx ny nz' or '0'"},
+     "trace FILE [--baseline svdag32|thesis] < RAYS  stdin 'ox oy oz dx dy dz' -> '1 t x y z c nx ny nz' or '0'"},
     {"render", cli_cmd_render,
      "render FILE -o OUT.png [--size WxH] [--eye x,y,z --target x,y,z [--up x,y,z]] [--fov DEG]\n"
      "                  [--orbit DEG] [--elevation DEG] [--distance X] [--shadows] [--gpu] [--threads N]\n"
-     "                  [--baseline svdag32]"},
+     "                  [--baseline svdag32|thesis]"},
     {"bench", cli_cmd_bench,
      "bench SCENE... [--size WxH] [--frames N] [--warmup N] [--paths orbit,approach,random]\n"
      "                  [--rays primary,shadow] [--cpu 1,2|none] [--gpu] [--no-baseline] [--seed S]\n"
-     "                  [--distance X] [--geometry-only] [--csv FILE] [--json FILE]   Mrays/s, ours vs SVDAG32"},
+     "                  [--distance X] [--geometry-only] [--csv FILE] [--json FILE]\n"
+     "                  Mrays/s, ours vs SVDAG32 vs the thesis DAC"},
 };
 
 static void print_usage(FILE *f)

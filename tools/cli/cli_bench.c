@@ -1,6 +1,8 @@
 /* bench: traversal speed along the thesis's three automated camera paths (360 degree orbit,
  * approach from far to near, seeded random jumps), primary rays and primary + shadow rays, for
- * our blob and the SVDAG32 baseline of the same cells, on CPU threads and on the GPU. */
+ * our blob and the SVDAG32 and thesis DAC baselines of the same cells, on CPU threads and on
+ * the GPU. The thesis DAC is skipped (with a note) where its array would pass
+ * DV_THESIS_TRACE_MAX_WORDS. */
 #include "cli_render.h"
 
 #include "util.h"
@@ -52,6 +54,7 @@ typedef struct bench_row {
     double gpu_wall;        /* GPU rows: wall-clock seconds, launch and synchronisation included */
     int gpu_timer;          /* GPU rows: 1 when seconds come from the timer query */
     double ratio;           /* Mrays/s over SVDAG32's on the same scene, device, path and variant; 0 if none */
+    double ratio_thesis;    /* the same over the thesis DAC's */
 } bench_row;
 
 /* A small seeded generator of its own, so paths are the same on every platform. */
@@ -202,6 +205,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     if (a->gpu) return cli_fail(ctx, "bench: --gpu: this dacvox was built without GPU support");
 #endif
     a->req.want_svdag32 = a->baseline;
+    a->req.want_thesis = a->baseline;
     return 0;
 }
 
@@ -256,17 +260,19 @@ static const char *row_clock(const bench_row *r)
 static void print_table(cli_ctx *ctx, const bench_row *rows, size_t n)
 {
     size_t i;
-    fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7s %9s %10s %6s %8s %s\n", "scene", "struct", "device", "path",
-            "rays", "size", "frames", "ms/frame", "Mrays/s", "hit%", "ours/sv", "clock");
+    fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7s %9s %10s %6s %8s %8s %s\n", "scene", "struct", "device",
+            "path", "rays", "size", "frames", "ms/frame", "Mrays/s", "hit%", "ours/sv", "ours/th", "clock");
     for (i = 0; i < n; i++) {
         const bench_row *r = &rows[i];
-        char size[32], ratio[16];
+        char size[32], ratio[16], ratio_th[16];
         snprintf(size, sizeof size, "%ux%u", r->width, r->height);
         if (r->ratio > 0) snprintf(ratio, sizeof ratio, "%.2f", r->ratio);
         else strcpy(ratio, "-");
-        fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7lld %9.3f %10.1f %6.1f %8s %s\n", r->scene,
+        if (r->ratio_thesis > 0) snprintf(ratio_th, sizeof ratio_th, "%.2f", r->ratio_thesis);
+        else strcpy(ratio_th, "-");
+        fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7lld %9.3f %10.1f %6.1f %8s %8s %s\n", r->scene,
                 cli_structure_name(r->which), r->device, path_names[r->path], r->shadows ? "shadow" : "primary", size,
-                r->frames, row_ms(r), row_mrays(r), row_hit(r), ratio, row_clock(r));
+                r->frames, row_ms(r), row_mrays(r), row_hit(r), ratio, ratio_th, row_clock(r));
     }
 }
 
@@ -278,15 +284,15 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
         text t = {NULL, 0, 0, 0};
         text_printf(&t, "scene,structure,device,path,rays,width,height,frames,traced_rays,primary_rays,hits,"
                         "seconds,ms_per_frame,mrays_per_s,hit_percent,ratio_ours_svdag32,clock,"
-                        "gpu_wall_ms_per_frame\n");
+                        "gpu_wall_ms_per_frame,ratio_ours_thesis\n");
         for (i = 0; i < n; i++) {
             const bench_row *r = &rows[i];
-            text_printf(&t, "%s,%s,%s,%s,%s,%u,%u,%lld,%llu,%llu,%llu,%.6f,%.4f,%.3f,%.2f,%.4f,%s,%.4f\n", r->scene,
+            text_printf(&t, "%s,%s,%s,%s,%s,%u,%u,%lld,%llu,%llu,%llu,%.6f,%.4f,%.3f,%.2f,%.4f,%s,%.4f,%.4f\n", r->scene,
                         cli_structure_name(r->which), r->device, path_names[r->path],
                         r->shadows ? "shadow" : "primary", r->width, r->height, r->frames,
                         (unsigned long long)r->rays, (unsigned long long)r->primary, (unsigned long long)r->hits,
                         r->seconds, row_ms(r), row_mrays(r), row_hit(r), r->ratio, row_clock(r),
-                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0);
+                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0, r->ratio_thesis);
         }
         if (t.oom || dv_write_file_atomic(a->csv, t.p, t.len, &e) != DACVOX_OK) {
             free(t.p);
@@ -304,12 +310,13 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
             text_printf(&t, "%s\n  {\"scene\": \"%s\", \"structure\": \"%s\", \"device\": \"%s\", \"path\": \"%s\", "
                             "\"rays\": \"%s\", \"traced_rays\": %llu, \"primary_rays\": %llu, \"hits\": %llu, "
                             "\"seconds\": %.6f, \"ms_per_frame\": %.4f, \"mrays_per_s\": %.3f, \"hit_percent\": %.2f, "
-                            "\"ratio_ours_svdag32\": %.4f, \"clock\": \"%s\", \"gpu_wall_ms_per_frame\": %.4f}",
+                            "\"ratio_ours_svdag32\": %.4f, \"clock\": \"%s\", \"gpu_wall_ms_per_frame\": %.4f, "
+                            "\"ratio_ours_thesis\": %.4f}",
                         i ? "," : "", r->scene, cli_structure_name(r->which), r->device, path_names[r->path],
                         r->shadows ? "shadow" : "primary", (unsigned long long)r->rays,
                         (unsigned long long)r->primary, (unsigned long long)r->hits, r->seconds, row_ms(r),
                         row_mrays(r), row_hit(r), r->ratio, row_clock(r),
-                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0);
+                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0, r->ratio_thesis);
         }
         text_printf(&t, "\n]}\n");
         if (t.oom || dv_write_file_atomic(a->json, t.p, t.len, &e) != DACVOX_OK) {
@@ -321,17 +328,23 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
     return 0;
 }
 
-/* Ratios ours / SVDAG32 between rows of the same scene, device, path and variant. */
+/* Ratios ours / SVDAG32 and ours / thesis DAC between rows of the same scene, device, path and
+ * variant. */
 static void fill_ratios(bench_row *rows, size_t n)
 {
     size_t i, j;
     for (i = 0; i < n; i++) {
         if (rows[i].which != CLI_OURS) continue;
-        for (j = 0; j < n; j++)
-            if (rows[j].which == CLI_SVDAG32 && !strcmp(rows[j].scene, rows[i].scene) &&
-                !strcmp(rows[j].device, rows[i].device) && rows[j].path == rows[i].path &&
-                rows[j].shadows == rows[i].shadows && row_mrays(&rows[j]) > 0)
-                rows[i].ratio = row_mrays(&rows[i]) / row_mrays(&rows[j]);
+        for (j = 0; j < n; j++) {
+            double r;
+            if (rows[j].which == CLI_OURS || strcmp(rows[j].scene, rows[i].scene) ||
+                strcmp(rows[j].device, rows[i].device) || rows[j].path != rows[i].path ||
+                rows[j].shadows != rows[i].shadows || !(row_mrays(&rows[j]) > 0))
+                continue;
+            r = row_mrays(&rows[i]) / row_mrays(&rows[j]);
+            if (rows[j].which == CLI_SVDAG32) rows[i].ratio = r;
+            else rows[i].ratio_thesis = r;
+        }
     }
 }
 
@@ -478,8 +491,9 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
         cli_scene s;
         int w, failed = 0;
         if (cli_scene_load(ctx, a.scenes[i], &a.req, &s)) goto done;
-        for (w = 0; w < (a.baseline ? 2 : 1) && !failed; w++) {
+        for (w = 0; w < (a.baseline ? CLI_STRUCTURES : 1) && !failed; w++) {
             void *g = NULL;
+            if (w == CLI_THESIS && !s.have_thesis) continue; /* too large: the load printed a note */
 #if defined(DACVOX_CLI_GPU)
             if (gpu) {
                 dacvox_error e;

@@ -109,9 +109,8 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
             if (!cli_parse_i64(v, 1, 1024, &a->threads)) return cli_fail(ctx, "render: --threads needs 1..1024");
             i++;
         } else if (!strcmp(s, "--baseline")) {
-            if (!v || strcmp(v, "svdag32")) return cli_fail(ctx, "render: --baseline takes 'svdag32'");
-            a->which = CLI_SVDAG32;
-            a->req.want_svdag32 = 1;
+            if (!cli_parse_baseline(v, &a->which, &a->req))
+                return cli_fail(ctx, "render: --baseline takes 'svdag32' or 'thesis'");
             i++;
         } else if (!strcmp(s, "--shadows")) a->shadows = 1;
         else if (!strcmp(s, "--gpu")) a->gpu = 1;

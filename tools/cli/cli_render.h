@@ -24,6 +24,8 @@ typedef struct cli_scene {
     dacvox_traversal traversal; /* over words (validated) */
     int have_svdag32;
     dv_svdag32 svdag32;     /* Kampe SVDAG32 of the same cells (geometry only) */
+    int have_thesis;        /* 0 also when it was skipped as too large (a note was printed) */
+    dv_thesis_trace thesis; /* the thesis DAC of the same cells, as a trace buffer (colour) */
     int32_t bbox_min[3];    /* inclusive bounding box of the voxels ((0,0,0) when empty) */
     int32_t bbox_max[3];
     uint64_t voxels;
@@ -32,6 +34,7 @@ typedef struct cli_scene {
 typedef struct cli_scene_request {
     int geometry_only;      /* our blob without colours */
     int want_svdag32;       /* also build the SVDAG32 baseline */
+    int want_thesis;        /* also build the thesis DAC baseline (skipped past DV_THESIS_TRACE_MAX_WORDS) */
     int include_hidden;     /* .vox inputs */
 } cli_scene_request;
 
@@ -42,11 +45,14 @@ int cli_scene_load(cli_ctx *ctx, const char *spec, const cli_scene_request *req,
 void cli_scene_free(cli_scene *s);
 
 /* Which structure a tracer walks. */
-typedef enum cli_structure { CLI_OURS = 0, CLI_SVDAG32 = 1 } cli_structure;
+typedef enum cli_structure { CLI_OURS = 0, CLI_SVDAG32 = 1, CLI_THESIS = 2, CLI_STRUCTURES = 3 } cli_structure;
 const char *cli_structure_name(cli_structure which);
+/* "--baseline NAME" of trace and render: svdag32 or thesis; sets *which and asks req for it.
+ * 1 on success. */
+int cli_parse_baseline(const char *name, cli_structure *which, cli_scene_request *req);
 
-/* A tracer over the scene's blob or its SVDAG32 (palette: the blob's, grey for SVDAG32).
- * 0 on success; 1 after printing why (e.g. no SVDAG32 was built). */
+/* A tracer over the scene's blob, its SVDAG32 or its thesis DAC (palette: the blob's, grey for
+ * SVDAG32). 0 on success; 1 after printing why (e.g. that baseline was not built). */
 int cli_scene_tracer(cli_ctx *ctx, const cli_scene *s, cli_structure which, dacvox_tracer *out);
 
 /* ---- CPU rendering on threads (cli_render_cpu.c) ---- */
@@ -71,7 +77,7 @@ typedef struct cli_gpu cli_gpu;
 dacvox_status cli_gpu_open(cli_gpu **gpu, dacvox_error *err);
 /* The GL renderer and version strings, for reports. */
 const char *cli_gpu_renderer(const cli_gpu *gpu);
-/* Uploads the scene's blob (CLI_OURS) or its SVDAG32 and selects the matching shader. */
+/* Uploads the scene's blob (CLI_OURS), its SVDAG32 or its thesis DAC and selects the matching shader. */
 dacvox_status cli_gpu_upload(cli_gpu *gpu, const cli_scene *s, cli_structure which, dacvox_error *err);
 /* Seconds a frame took: the GL_TIME_ELAPSED query around the dispatch (0 where the driver's
  * timer does not see the work, as llvmpipe's), and the wall clock from the dispatch call until

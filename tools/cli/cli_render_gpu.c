@@ -90,7 +90,7 @@ static const char *const SHADER_MAIN =
 
 struct cli_gpu {
     dacvox_gpu *gpu;
-    dacvox_gpu_program *program[2]; /* per cli_structure, compiled on first use */
+    dacvox_gpu_program *program[CLI_STRUCTURES]; /* per cli_structure, compiled on first use */
     dacvox_gpu_buffer *scene, *image, *palette;
     cli_structure which;
     uint32_t *pixels;               /* readback, width * height words */
@@ -134,6 +134,7 @@ const char *cli_gpu_renderer(const cli_gpu *gpu) { return gpu->describe; }
 static dacvox_status program_for(cli_gpu *g, cli_structure which, dacvox_error *err)
 {
     const char *defines = which == CLI_SVDAG32 ? "#define DACVOX_SVDAG32 1\n"
+                          : which == CLI_THESIS ? "#define DACVOX_THESIS 1\n"
                           : getenv("DACVOX_GPU_SHARED_LEVELS") ? "#define DACVOX_SHARED_LEVELS 1\n"
                                                                 : "";
     const char *sources[4];
@@ -158,6 +159,11 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
         words = s->svdag32.words;
         n = s->svdag32.word_count;
         dacvox_tracer_blob(&tr, NULL);
+    } else if (which == CLI_THESIS) {
+        if (!s->have_thesis) return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no thesis DAC baseline was built");
+        words = s->thesis.words;
+        n = s->thesis.word_count;
+        dacvox_tracer_blob(&tr, &s->traversal); /* the blob's palette, as on the CPU */
     } else {
         words = s->words;
         n = s->num_words;
@@ -274,12 +280,12 @@ dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_r
 
 void cli_gpu_close(cli_gpu *g)
 {
+    int k;
     if (!g) return;
     dacvox_gpu_buffer_destroy(g->scene);
     dacvox_gpu_buffer_destroy(g->image);
     dacvox_gpu_buffer_destroy(g->palette);
-    dacvox_gpu_program_destroy(g->program[0]);
-    dacvox_gpu_program_destroy(g->program[1]);
+    for (k = 0; k < CLI_STRUCTURES; k++) dacvox_gpu_program_destroy(g->program[k]);
     dacvox_gpu_destroy(g->gpu);
     free(g->pixels);
     free(g);

@@ -1,5 +1,6 @@
 /* Inputs of trace, render and bench: a .dacvox blob, a .vox converted in memory, or a generated
- * scene built from bricks; plus the SVDAG32 baseline of the same cells, and tracers over both. */
+ * scene built from bricks; plus the SVDAG32 and thesis DAC baselines of the same cells, and
+ * tracers over all three. */
 #include "cli_render.h"
 
 #include "blob_layout.h"
@@ -48,6 +49,47 @@ static int svdag_from_dag(cli_ctx *ctx, const char *spec, dacvox_dag *dag, cli_s
     return 0;
 }
 
+/* The thesis DAC from a colour DAG with 2^3 leaves (dag is not freed). Skipped with a note when
+ * the thesis array would pass DV_THESIS_TRACE_MAX_WORDS: its unit-voxel leaves make it several
+ * times the blob, and the bench should not die on a huge generated scene. */
+static int thesis_from_dag(cli_ctx *ctx, const char *spec, const dacvox_dag *dag, cli_scene *out)
+{
+    dacvox_error e;
+    dacvox_status st;
+    uint64_t words = dv_thesis_word_count(dag);
+    if (words > DV_THESIS_TRACE_MAX_WORDS) {
+        fprintf(ctx->err, "%s: thesis DAC skipped: its array would take %llu words (limit %llu)\n", spec,
+                (unsigned long long)words, (unsigned long long)DV_THESIS_TRACE_MAX_WORDS);
+        return 0;
+    }
+    st = dv_thesis_trace_from_dag(dag, NULL, &out->thesis, &e);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    out->have_thesis = 1;
+    return 0;
+}
+
+static void thesis_build_options(dacvox_build_options *o)
+{
+    dacvox_build_options_defaults(o);
+    o->geometry_only = 0;
+    o->leaf_side = 2;
+}
+
+static int thesis_from_voxels(cli_ctx *ctx, const char *spec, const dacvox_voxel *v, size_t n, cli_scene *out)
+{
+    dacvox_build_options o;
+    dacvox_dag *dag = NULL;
+    dacvox_error e;
+    dacvox_status st;
+    int rc;
+    thesis_build_options(&o);
+    st = dacvox_dag_build_voxels(v, n, &o, &dag, &e);
+    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+    rc = thesis_from_dag(ctx, spec, dag, out);
+    dacvox_dag_destroy(dag);
+    return rc;
+}
+
 static int svdag_from_voxels(cli_ctx *ctx, const char *spec, const dacvox_voxel *v, size_t n, cli_scene *out)
 {
     dacvox_build_options o;
@@ -81,11 +123,25 @@ static int load_gen(cli_ctx *ctx, const char *spec, const cli_scene_request *req
     if (st == DACVOX_OK) {
         st = dacvox_blob_encode(dag, req->geometry_only ? NULL : palette, NULL, 0, NULL, &out->words,
                                 &out->num_words, &e);
+        /* the colour DAG with 2^3 leaves is also the thesis layout's source */
+        if (st == DACVOX_OK && req->want_thesis && !req->geometry_only && thesis_from_dag(ctx, spec, dag, out)) {
+            dacvox_dag_destroy(dag);
+            return 1;
+        }
         dacvox_dag_destroy(dag);
         dag = NULL;
     }
     if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
     blob_box(out);
+    if (req->want_thesis && req->geometry_only) {
+        int rc;
+        thesis_build_options(&o);
+        st = dacvox_dag_build_bricks(lo, hi, CLI_BRICK_SIDE, dacvox_generate_brick, &g, &o, &dag, &e);
+        if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
+        rc = thesis_from_dag(ctx, spec, dag, out);
+        dacvox_dag_destroy(dag);
+        if (rc) return rc;
+    }
     if (!req->want_svdag32) return 0;
     baseline_build_options(&o);
     st = dacvox_dag_build_bricks(lo, hi, CLI_BRICK_SIDE, dacvox_generate_brick, &g, &o, &dag, &e);
@@ -102,10 +158,11 @@ static int load_blob(cli_ctx *ctx, const char *spec, const cli_scene_request *re
     int rc;
     if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
     blob_box(out);
-    if (!req->want_svdag32) return 0;
+    if (!req->want_svdag32 && !req->want_thesis) return 0;
     st = dacvox_blob_decode_voxels(out->words, out->num_words, NULL, &v, &n, &e);
     if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
-    rc = svdag_from_voxels(ctx, spec, v, (size_t)n, out);
+    rc = req->want_svdag32 ? svdag_from_voxels(ctx, spec, v, (size_t)n, out) : 0;
+    if (!rc && req->want_thesis) rc = thesis_from_voxels(ctx, spec, v, (size_t)n, out);
     dacvox_free(NULL, v);
     return rc;
 }
@@ -129,6 +186,7 @@ static int load_vox(cli_ctx *ctx, const char *spec, const cli_scene_request *req
     else {
         blob_box(out);
         if (req->want_svdag32) rc = svdag_from_voxels(ctx, spec, sc->voxels, (size_t)sc->num_voxels, out);
+        if (!rc && req->want_thesis) rc = thesis_from_voxels(ctx, spec, sc->voxels, (size_t)sc->num_voxels, out);
     }
     dacvox_scene_destroy(sc);
     return rc;
@@ -171,9 +229,28 @@ void cli_scene_free(cli_scene *s)
     s->words = NULL;
     if (s->have_svdag32) dv_svdag32_free(&s->svdag32);
     s->have_svdag32 = 0;
+    if (s->have_thesis) dv_thesis_trace_free(&s->thesis);
+    s->have_thesis = 0;
 }
 
-const char *cli_structure_name(cli_structure which) { return which == CLI_SVDAG32 ? "svdag32" : "ours"; }
+const char *cli_structure_name(cli_structure which)
+{
+    return which == CLI_SVDAG32 ? "svdag32" : which == CLI_THESIS ? "thesis" : "ours";
+}
+
+int cli_parse_baseline(const char *name, cli_structure *which, cli_scene_request *req)
+{
+    if (name && !strcmp(name, "svdag32")) {
+        *which = CLI_SVDAG32;
+        req->want_svdag32 = 1;
+    } else if (name && !strcmp(name, "thesis")) {
+        *which = CLI_THESIS;
+        req->want_thesis = 1;
+    } else {
+        return 0;
+    }
+    return 1;
+}
 
 static void svdag32_first_hits(const void *scene, const dacvox_ray *rays, size_t count, dacvox_hit *hits)
 {
@@ -185,10 +262,29 @@ static void svdag32_any_hits(const void *scene, const dacvox_ray *rays, size_t c
     dv_svdag32_trace_any_hits((const dv_svdag32 *)scene, rays, count, occluded, NULL);
 }
 
+static void thesis_first_hits(const void *scene, const dacvox_ray *rays, size_t count, dacvox_hit *hits)
+{
+    dv_thesis_trace_first_hits((const dv_thesis_trace *)scene, rays, count, hits, NULL);
+}
+
+static void thesis_any_hits(const void *scene, const dacvox_ray *rays, size_t count, uint8_t *occluded)
+{
+    dv_thesis_trace_any_hits((const dv_thesis_trace *)scene, rays, count, occluded, NULL);
+}
+
 int cli_scene_tracer(cli_ctx *ctx, const cli_scene *s, cli_structure which, dacvox_tracer *out)
 {
     if (which == CLI_OURS) {
         dacvox_tracer_blob(out, &s->traversal);
+        return 0;
+    }
+    if (which == CLI_THESIS) {
+        if (!s->have_thesis) return cli_fail(ctx, "%s: no thesis DAC baseline was built", s->name);
+        /* the blob's palette: the thesis leaves hold the same palette indices */
+        dacvox_tracer_blob(out, &s->traversal);
+        out->first_hits = thesis_first_hits;
+        out->any_hits = thesis_any_hits;
+        out->scene = &s->thesis;
         return 0;
     }
     if (!s->have_svdag32) return cli_fail(ctx, "%s: no SVDAG32 baseline was built", s->name);

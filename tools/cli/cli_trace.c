@@ -42,10 +42,8 @@ int cli_cmd_trace(cli_ctx *ctx, int argc, char **argv)
     for (i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (!strcmp(s, "--baseline")) {
-            if (i + 1 >= argc || strcmp(argv[i + 1], "svdag32"))
-                return cli_fail(ctx, "trace: --baseline takes 'svdag32'");
-            which = CLI_SVDAG32;
-            req.want_svdag32 = 1;
+            if (i + 1 >= argc || !cli_parse_baseline(argv[i + 1], &which, &req))
+                return cli_fail(ctx, "trace: --baseline takes 'svdag32' or 'thesis'");
             i++;
         } else if (!strcmp(s, "--geometry-only")) req.geometry_only = 1;
         else if (!strcmp(s, "--include-hidden")) req.include_hidden = 1;

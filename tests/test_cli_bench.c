@@ -1,0 +1,111 @@
+/* CLI bench on a small generated scene, CPU only: the CSV keeps its columns (new ones appended),
+ * has a row per structure (ours, SVDAG32, the thesis DAC) with the same hits (same cells, same
+ * cameras), and ours' rows carry both ratios, equal to the quotients of the Mrays/s columns; the
+ * JSON has the same rows; --no-baseline leaves ours alone. */
+#include "harness.h"
+
+#include "cli_capture.h"
+
+#include <math.h>
+#include <string.h>
+
+#define CSV_HEADER                                                                                                  \
+    "scene,structure,device,path,rays,width,height,frames,traced_rays,primary_rays,hits,seconds,ms_per_frame,"      \
+    "mrays_per_s,hit_percent,ratio_ours_svdag32,clock,gpu_wall_ms_per_frame,ratio_ours_thesis\n"
+
+typedef struct row {
+    char structure[64];
+    unsigned long long hits;
+    double mrays, ratio_sv, ratio_th;
+} row;
+
+/* Fields 2 (structure), 11 (hits), 14 (Mrays/s), 16 and 19 (ratios) of one CSV line. */
+static int parse_row(const char *line, row *r)
+{
+    char field[20][64];
+    int n = 0, k = 0;
+    const char *p;
+    memset(field, 0, sizeof field);
+    for (p = line; *p && *p != '\n' && n < 20; p++) {
+        if (*p == ',') {
+            field[n++][k] = '\0';
+            k = 0;
+        } else if (k < 63) {
+            field[n][k++] = *p;
+        }
+    }
+    if (n != 18) return 0;
+    snprintf(r->structure, sizeof r->structure, "%s", field[1]);
+    r->hits = strtoull(field[10], NULL, 10);
+    r->mrays = strtod(field[13], NULL);
+    r->ratio_sv = strtod(field[15], NULL);
+    r->ratio_th = strtod(field[18], NULL);
+    return 1;
+}
+
+static void bench(int baseline)
+{
+    char csv[512], json[512], *out = NULL, *err = NULL, *text;
+    const char *args[20] = {"bench", "gen:menger:2", "--size", "48x32", "--frames", "2", "--warmup", "0",
+                            "--paths", "orbit", "--rays", "primary", "--cpu", "1", "--csv", NULL, "--json", NULL,
+                            NULL, NULL};
+    size_t size;
+    row rows[8];
+    int n = 0, rc, i, ours = -1, sv = -1, th = -1;
+    snprintf(csv, sizeof csv, "%s", tu_tmp_path(baseline ? "bench.csv" : "bench_ours.csv"));
+    snprintf(json, sizeof json, "%s", tu_tmp_path(baseline ? "bench.json" : "bench_ours.json"));
+    args[15] = csv;
+    args[17] = json;
+    if (!baseline) args[18] = "--no-baseline";
+    rc = run(&out, &err, args);
+    CHECK_MSG(rc == 0, "bench failed: %s", err);
+    text = (char *)tu_read_file(csv, &size);
+    CHECK(text != NULL);
+    if (text) {
+        const char *line;
+        text[size] = '\0'; /* tu_read_file leaves room for it */
+        line = strchr(text, '\n');
+        CHECK_MSG(strncmp(text, CSV_HEADER, strlen(CSV_HEADER)) == 0, "CSV header: %.*s", (int)(line ? line - text : 0),
+                  text);
+        for (; line && line[1] && n < 8; line = strchr(line + 1, '\n')) {
+            CHECK_MSG(parse_row(line + 1, &rows[n]), "CSV row: %s", line + 1);
+            n++;
+        }
+        free(text);
+    }
+    for (i = 0; i < n; i++) {
+        if (!strcmp(rows[i].structure, "ours")) ours = i;
+        if (!strcmp(rows[i].structure, "svdag32")) sv = i;
+        if (!strcmp(rows[i].structure, "thesis")) th = i;
+    }
+    CHECK_MSG(n == (baseline ? 3 : 1) && ours >= 0, "%d CSV rows", n);
+    if (baseline && ours >= 0 && sv >= 0 && th >= 0) {
+        CHECK(rows[ours].hits > 0 && rows[sv].hits == rows[ours].hits && rows[th].hits == rows[ours].hits);
+        CHECK(fabs(rows[ours].ratio_sv - rows[ours].mrays / rows[sv].mrays) <= 0.01 * rows[ours].ratio_sv + 1e-3);
+        CHECK(fabs(rows[ours].ratio_th - rows[ours].mrays / rows[th].mrays) <= 0.01 * rows[ours].ratio_th + 1e-3);
+        CHECK(rows[sv].ratio_sv == 0.0 && rows[sv].ratio_th == 0.0 && rows[th].ratio_th == 0.0);
+        CHECK(strstr(out, "ours/th") != NULL);
+    } else if (ours >= 0) {
+        CHECK(rows[ours].ratio_sv == 0.0 && rows[ours].ratio_th == 0.0);
+    }
+    text = (char *)tu_read_file(json, &size);
+    CHECK(text != NULL);
+    if (text) {
+        text[size] = '\0';
+        CHECK(strstr(text, "\"ratio_ours_thesis\"") != NULL);
+        CHECK((strstr(text, "\"structure\": \"thesis\"") != NULL) == baseline);
+        free(text);
+    }
+    printf("bench %s: %d rows", baseline ? "with baselines" : "--no-baseline", n);
+    for (i = 0; i < n; i++) printf(", %s %.1f Mrays/s", rows[i].structure, rows[i].mrays);
+    printf("\n");
+    free(out);
+    free(err);
+}
+
+int main(void)
+{
+    bench(1);
+    bench(0);
+    return tu_finish("test_cli_bench");
+}
