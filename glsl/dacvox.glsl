@@ -29,8 +29,8 @@
  */
 #ifndef DACVOX_GLSL_INCLUDED
 #define DACVOX_GLSL_INCLUDED
-#if defined(DACVOX_SVDAG32) && defined(DACVOX_THESIS)
-#error "dacvox.glsl: DACVOX_SVDAG32 and DACVOX_THESIS select different buffers; define one"
+#if defined(DACVOX_THESIS) && (defined(DACVOX_SVDAG32) || defined(DACVOX_SHARED_LEVELS))
+#error "dacvox.glsl: DACVOX_THESIS traces its own buffer: not with DACVOX_SVDAG32 or DACVOX_SHARED_LEVELS"
 #endif
 
 /* ================================ language bridge ================================ */
