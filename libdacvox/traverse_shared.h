@@ -7,6 +7,7 @@
  *   #define DACVOX_SVDAG32 1           (optional: the SVDAG32 format instead of the blob)
  *   #define DACVOX_BOUNDS_CHECK 1      (optional: checked mode, safe on any words: every read
  *                                       checked against buf->num_words, 0 out of range)
+ *   #define DACVOX_THESIS 1            (optional: the thesis DAC trace buffer instead)
  *   #include "traverse_shared.h"
  */
 #ifndef DACVOX_TRAVERSE_SHARED_H
