@@ -287,7 +287,7 @@ static inline int ref_cmp_voxel(const void *pa, const void *pb)
 /* The distinct cells of v (the last of a cell wins), sorted by (x, y, z); caller frees. */
 static inline dacvox_voxel *ref_unique_voxels(const dacvox_voxel *v, size_t n, int geometry_only, size_t *out_n)
 {
-    dacvox_voxel *u = (dacvox_voxel *)malloc((n ? n : 1) * sizeof *u);
+    dacvox_voxel *u = (dacvox_voxel *)malloc((n + 1) * sizeof *u); /* + 1: never malloc(0) */
     size_t i, m = 0;
     /* Tag with the input position so the stable "last wins" survives qsort. */
     for (i = 0; i < n; i++) {
