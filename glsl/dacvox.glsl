@@ -44,7 +44,7 @@
 /* ================================ language bridge ================================ */
 #ifdef DACVOX_C
 /* C99: libdacvox/traverse_shared.h has defined dvt_buf, DVT_READ, DVT_READ_HDR, DVT_STEP,
- * DVT_LEVEL, the vector structs, dvt_popcount(8), dvt_find_lsb, DVT_AS_INT and DVT_C_INLINE before including
+ * DVT_LEVEL, the vector structs, dvt_popcount(8), DVT_AS_INT and DVT_C_INLINE before including
  * this file. */
 #define DVT_FN DVT_C_INLINE
 #define DVT_BUF_PARAM dvt_buf *buf,
@@ -61,7 +61,6 @@
 #define DVT_F(x) ((float)(x))
 #define DVT_POPCOUNT(x) dvt_popcount(x)
 #define DVT_POPCOUNT8(x) dvt_popcount8(x)
-#define DVT_FIND_LSB(x) dvt_find_lsb(x)
 #define DVT_FLOOR(x) floorf(x)
 #define DVT_ABS(x) fabsf(x)
 #define DVT_INF ((float)INFINITY)
@@ -86,7 +85,6 @@
 #define DVT_AS_INT(x) int(x)
 #define DVT_POPCOUNT(x) uint(bitCount(x))
 #define DVT_POPCOUNT8(x) uint(bitCount(x))
-#define DVT_FIND_LSB(x) uint(findLSB(x))
 #define DVT_FLOOR(x) floor(x)
 #define DVT_ABS(x) abs(x)
 #define DVT_INF uintBitsToFloat(0x7F800000u)
@@ -187,32 +185,29 @@ struct dvt_scene {
     dvt_uint kind;      /* DVT_LEAF_* */
     dvt_uint leaves;    /* leaf table's first word */
     dvt_uint root;      /* SVDAG32: the root node's word */
-    dvt_uint dir;       /* blob: the level directory's first word and words per record */
-    dvt_uint dir_words;
     dvt_ivec3 org;      /* root cube's minimum corner, world cells */
     dvt_ivec3 bmin;     /* inclusive bounding box of the voxels */
     dvt_ivec3 bmax;
-#ifdef DACVOX_THESIS
-    dvt_uint dac;       /* thesis: the word array's DAC (level 0's first word, widths) */
-    dvt_uint dac_wlo;
-    dvt_uint dac_whi;
-#endif
 };
 DVT_TYPEDEF(dvt_scene)
 
-/* An inner node: its child mask (bits 0..7), and the numbers its children are found from.
- *   blob:    a = child-mask rank base, b = unique rank base, bits 8..15 of mask the unique mask;
- *   SVDAG32: a = the node's word;
- *   thesis:  a = the node's word index in the thesis array (its header is DAC value a).
- * All of it is read at once when the node is reached, even though a ray leaves up to a third of
- * the nodes it visits through empty children only: the reads depend on the node index alone, so
- * they overlap, and entering a child then costs one memory latency (the pointer), as in SVDAG32. */
+/* An inner node: its child mask (bits 0..7), and the two numbers its children are found from.
+ * It is read in two steps: dvt_fetch_node reads what the occupancy tests need, dvt_ready_node
+ * the rest, only once the ray enters one of its children (up to a third of the nodes a ray visits
+ * it leaves through empty children only).
+ *   blob, fetched: a = node index, b = its rank-directory mask word;
+ *   blob, ready:   a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask;
+ *   SVDAG32:       a = the node's word, ready at once;
+ *   thesis:        a = the node's word index in the thesis array (its header is DAC value a),
+ *                  ready at once. */
 struct dvt_node {
     dvt_uint mask;
     dvt_uint a;
     dvt_uint b;
 };
 DVT_TYPEDEF(dvt_node)
+
+#define DVT_NODE_READY 0x10000u /* in dvt_node.mask: a and b are the ready numbers */
 
 /* A leaf in registers: occupancy bits (lo, hi: cell x + s*y + s*s*z, s = 2 or 4) and, for
  * colour 2^3 leaves, the 8 palette bytes (c0, c1); for colour 4^3 leaves c0 is the leaf index. */
@@ -397,11 +392,10 @@ struct dvt_level {
 DVT_TYPEDEF(dvt_level)
 
 #ifdef DACVOX_SVDAG32
-DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
+DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
 {
     dvt_level l;
     DVT_UNUSED(buf);
-    DVT_UNUSED(s);
     l.k = k;
     l.rank = 0u;
     l.urank = 0u;
@@ -413,29 +407,27 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
     return l;
 }
 #elif defined(DACVOX_THESIS)
-/* One DAC for every level: its descriptor comes with the scene (no read). */
-DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
+/* One DAC for every level: its descriptor from the header (uniform reads, cached). */
+DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
 {
     dvt_level l;
-    DVT_UNUSED(buf);
     l.k = k;
     l.rank = 0u;
     l.urank = 0u;
     l.unique = 0u;
     l.first_unique = 0u;
-    l.dac = s.dac;
-    l.wlo = s.dac_wlo;
-    l.whi = s.dac_whi;
+    l.dac = DVT_READ_HDR(DVT_THESIS_DAC_BASE);
+    l.wlo = DVT_READ_HDR(DVT_THESIS_DAC_WIDTHS_LO);
+    l.whi = DVT_READ_HDR(DVT_THESIS_DAC_WIDTHS_HI);
     return l;
 }
 /* the DAC's level table lies backwards before its base (header words: uniform, cached) */
 #define DVT_DAC_LEVEL_OFFSET(l, d) DVT_READ_HDR((l).dac - 3u - (d))
 #elif defined(DACVOX_C) || defined(DACVOX_SHARED_LEVELS)
 /* from the table (C: filled once per blob; GLSL: shared memory) */
-DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
+DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
 {
     dvt_level l;
-    DVT_UNUSED(s);
     l.k = k;
     l.rank = DVT_LEVEL(k, DVT_L_RANK);
     l.urank = DVT_LEVEL(k, DVT_L_URANK);
@@ -449,12 +441,12 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_scene s, dvt_uint k)
 /* Offset of DAC level d (1..7) of level l from its base. */
 #define DVT_DAC_LEVEL_OFFSET(l, d) DVT_LEVEL((l).k, DVT_L_DAC_LEVEL + (d) - 1u)
 #else
-/* straight from the directory record (its position was read with the scene, so the seven reads
- * are independent): the same addresses in every invocation, which the GPU's caches serve */
-dvt_level dvt_level_get(dvt_scene s, uint k)
+/* straight from the directory record: reads at the same address in every invocation, which
+ * the GPU's caches serve */
+dvt_level dvt_level_get(uint k)
 {
     dvt_level l;
-    uint rec = s.dir + k * s.dir_words;
+    uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) + k * DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
     l.k = k;
     l.rank = DVT_READ_HDR(rec + DV_BLOB_DIR_RANK_BASE);
     l.urank = DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE_RANK_BASE);
@@ -514,10 +506,7 @@ DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
 }
 
 /* Value i of a level's DAC of shared children (libdacvox/dac.h: 128-entry blocks
- * [Q0][C0][Q1][C1][R][C2][Q2][C3][Q3] on every level but the last, a packed array on the last).
- * A block's continuation bits, its R and the next level's position are read with the chunk, before
- * the continuation bit is known: they are words of the same block (or header words), and reading
- * them together leaves one memory latency per DAC level instead of two or three. */
+ * [Q0][C0][Q1][C1][R][C2][Q2][C3][Q3] on every level but the last, a packed array on the last). */
 DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
 {
     dvt_uint base = lv.dac;
@@ -531,6 +520,7 @@ DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
     for (dvt_uint l = 0u; l < 8u && b != 0u; l++) {
         dvt_uint next_b = dvt_dac_width(wlo, whi, l + 1u);
         dvt_uint e = p & 31u; /* entry within its quarter */
+        if (l > 0u) level_base = base + DVT_DAC_LEVEL_OFFSET(lv, l);
         if (next_b == 0u) {
             value = value | (dvt_read_field(DVT_BUF_ARG level_base + (p >> 5) * b + ((e * b) >> 5), (e * b) & 31u, b) << shift);
             break;
@@ -541,21 +531,18 @@ DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
             dvt_uint upper = q >> 1;
             dvt_uint chunks = block + q * b + q + 2u * upper;
             dvt_uint cont = DVT_READ(block + (q + 1u - upper) * b + q + upper);
-            /* R counts the continuing entries before entry 64 of the block; quarters 0 and 3
-             * also need the continuation word of quarter 1 or 2 (beside R) */
-            dvt_uint rank_mid = DVT_READ(block + 2u * b + 2u);
-            dvt_uint beside = DVT_READ(block + 2u * b + 1u + 2u * upper);
-            dvt_uint next_base = base + DVT_DAC_LEVEL_OFFSET(lv, l + 1u);
+            dvt_uint rank_mid;
             value = value | (dvt_read_field(DVT_BUF_ARG chunks + ((e * b) >> 5), (e * b) & 31u, b) << shift);
             if (((cont >> e) & 1u) == 0u) break;
+            /* R counts the continuing entries before entry 64 of the block */
+            rank_mid = DVT_READ(block + 2u * b + 2u);
             if (upper == 0u) {
                 p = rank_mid - DVT_POPCOUNT(cont >> e);
-                if (q == 0u) p = p - DVT_POPCOUNT(beside);
+                if (q == 0u) p = p - DVT_POPCOUNT(DVT_READ(block + 2u * b + 1u));
             } else {
                 p = rank_mid + DVT_POPCOUNT(cont & ((1u << e) - 1u));
-                if (q == 3u) p = p + DVT_POPCOUNT(beside);
+                if (q == 3u) p = p + DVT_POPCOUNT(DVT_READ(block + 2u * b + 3u));
             }
-            level_base = next_base;
         }
         shift = shift + b;
         b = next_b;
@@ -581,8 +568,6 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.kind = DVT_LEAF_GEOM4;
     s.leaves = 0u;
     s.root = DVT_READ_HDR(DVT_SVDAG32_ROOT);
-    s.dir = 0u;
-    s.dir_words = 0u;
     s.org.x = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN));
     s.org.y = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN + 1u));
     s.org.z = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN + 2u));
@@ -600,9 +585,16 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
     DVT_UNUSED(lv);
-    n.mask = DVT_READ(v) & 0xFFu;
+    n.mask = (DVT_READ(v) & 0xFFu) | DVT_NODE_READY;
     n.a = v;
     n.b = 0u;
+    return n;
+}
+
+DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
+{
+    DVT_UNUSED(buf);
+    DVT_UNUSED(lv);
     return n;
 }
 
@@ -640,8 +632,6 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.kind = DVT_LEAF_COLOR2; /* colour 2^3, read by the thesis readers below */
     s.leaves = 0u;
     s.root = 0u;
-    s.dir = 0u;
-    s.dir_words = 0u;
     s.org.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN));
     s.org.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN + 1u));
     s.org.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN + 2u));
@@ -651,9 +641,6 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.bmax.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX));
     s.bmax.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX + 1u));
     s.bmax.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX + 2u));
-    s.dac = DVT_READ_HDR(DVT_THESIS_DAC_BASE);
-    s.dac_wlo = DVT_READ_HDR(DVT_THESIS_DAC_WIDTHS_LO);
-    s.dac_whi = DVT_READ_HDR(DVT_THESIS_DAC_WIDTHS_HI);
     return s;
 }
 
@@ -661,9 +648,16 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
 DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
-    n.mask = dvt_dac_get(DVT_BUF_ARG lv, v) & 0xFFu;
+    n.mask = (dvt_dac_get(DVT_BUF_ARG lv, v) & 0xFFu) | DVT_NODE_READY;
     n.a = v;
     n.b = 0u;
+    return n;
+}
+
+DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
+{
+    DVT_UNUSED(buf);
+    DVT_UNUSED(lv);
     return n;
 }
 
@@ -683,7 +677,8 @@ DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
 {
     dvt_leaf f;
-    f.lo = dvt_dac_get(DVT_BUF_ARG dvt_level_get(DVT_BUF_ARG s, 0u), v) & 0xFFu;
+    DVT_UNUSED(s);
+    f.lo = dvt_dac_get(DVT_BUF_ARG dvt_level_get(DVT_BUF_ARG 0u), v) & 0xFFu;
     f.hi = 0u;
     f.c0 = v;
     f.c1 = 0u;
@@ -694,9 +689,11 @@ DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
  * node, k = the cell's rank in the mask) is colour << 8. Two DAC accesses, at the hit only. */
 DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 u)
 {
-    dvt_level lv = dvt_level_get(DVT_BUF_ARG s, 0u);
+    dvt_level lv = dvt_level_get(DVT_BUF_ARG 0u);
     dvt_uint cell = u.x + 2u * u.y + 4u * u.z;
-    dvt_uint leaf = dvt_dac_get(DVT_BUF_ARG lv, f.c0 + 1u + DVT_POPCOUNT8(f.lo & ((1u << cell) - 1u)));
+    dvt_uint leaf;
+    DVT_UNUSED(s);
+    leaf = dvt_dac_get(DVT_BUF_ARG lv, f.c0 + 1u + DVT_POPCOUNT8(f.lo & ((1u << cell) - 1u)));
     return (dvt_dac_get(DVT_BUF_ARG lv, leaf) >> 8) & 0xFFu;
 }
 #else
@@ -715,8 +712,6 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     }
     s.leaves = DVT_READ_HDR(DV_BLOB_HDR_LEAVES_OFFSET);
     s.root = 0u;
-    s.dir = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS);
-    s.dir_words = DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
     s.org.x = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN));
     s.org.y = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN + 1u));
     s.org.z = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN + 2u));
@@ -729,21 +724,40 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     return s;
 }
 
-/* Node v of its level: mask and rank base from the rank directory (two reads, one cache line)
- * and, where the level has unique children, the unique mask and base (two more). */
+/* Node v of its level, for the occupancy tests: its rank-directory mask word (one read). */
 DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
-    dvt_rank r = dvt_rank_get(DVT_BUF_ARG lv.rank, v);
-    n.mask = r.mask;
-    n.a = r.base;
-    n.b = 0u;
-    if (lv.unique != 0u) {
-        dvt_rank u = dvt_rank_get(DVT_BUF_ARG lv.urank, v);
-        n.mask = n.mask | (u.mask << 8);
-        n.b = u.base;
-    }
+    dvt_uint group = v / 45u;
+    dvt_uint slot = v - group * 45u;
+    dvt_uint q = slot / 3u;
+    n.b = DVT_READ(lv.rank + group * 16u + 1u + q);
+    n.mask = (n.b >> (8u * (slot - q * 3u))) & 0xFFu;
+    n.a = v;
     return n;
+}
+
+/* The rest, before a child is entered: the rank base from the group's anchor (one read, the
+ * mask word's line) and, where the level has unique children, the unique mask and base (two). */
+DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
+{
+    dvt_node r;
+    dvt_uint group = n.a / 45u;
+    dvt_uint slot = n.a - group * 45u;
+    dvt_uint q = slot / 3u;
+    dvt_uint shift = 8u * (slot - q * 3u);
+    dvt_uint anchor = DVT_READ(lv.rank + group * 16u);
+    dvt_uint relative = n.b >> 24;
+    dvt_uint before = DVT_POPCOUNT(n.b & ((1u << shift) - 1u));
+    r.mask = n.mask | DVT_NODE_READY;
+    r.a = q < 7u ? anchor - relative + before : anchor + relative + before;
+    r.b = 0u;
+    if (lv.unique != 0u) {
+        dvt_rank u = dvt_rank_get(DVT_BUF_ARG lv.urank, n.a);
+        r.mask = r.mask | (u.mask << 8);
+        r.b = u.base;
+    }
+    return r;
 }
 
 DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
@@ -988,9 +1002,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 
     mm = ax.neg | (ay.neg << 1) | (az.neg << 2);
     lm = (1u << s.leaf_log2) - 1u;
-    lv = dvt_level_get(DVT_BUF_ARG s, 0u);
-    /* n: the node at the current child's parent depth while that is an inner level (registers);
-     * the stack keeps the nodes above it for the way back up */
+    lv = dvt_level_get(DVT_BUF_ARG 0u);
     n = dvt_root(DVT_BUF_ARG lv, s);
     stack_mask[0] = n.mask;
     stack_a[0] = n.a;
@@ -1017,7 +1029,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
         u.y = (ay.neg != 0u ? ~p.y : p.y) & lm;
         u.z = (az.neg != 0u ? ~p.z : p.z) & lm;
         if (dp < s.inner) {
-            occupied = (n.mask >> co) & 1u;
+            occupied = (stack_mask[dp] >> co) & 1u;
         } else if (h == 0u) {
             occupied = dvt_leaf_cell_bit(s.leaf_log2, f, u);
         } else {
@@ -1042,10 +1054,23 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             }
             if (dp < s.inner) {
                 dvt_uint v;
-                if (lv.k != dp) lv = dvt_level_get(DVT_BUF_ARG s, dp); /* a straight descent keeps it */
+                n.mask = stack_mask[dp];
+                n.a = stack_a[dp];
+#ifndef DACVOX_SVDAG32
+                n.b = stack_b[dp];
+#endif
+                if (lv.k != dp) lv = dvt_level_get(DVT_BUF_ARG dp); /* a straight descent keeps it */
+                if ((n.mask & DVT_NODE_READY) == 0u) {
+                    n = dvt_ready_node(DVT_BUF_ARG lv, n);
+                    stack_mask[dp] = n.mask;
+                    stack_a[dp] = n.a;
+#ifndef DACVOX_SVDAG32
+                    stack_b[dp] = n.b;
+#endif
+                }
                 v = dvt_child(DVT_BUF_ARG lv, n, co);
                 if (dp + 1u < s.inner) {
-                    lv = dvt_level_get(DVT_BUF_ARG s, dp + 1u);
+                    lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
                     n = dvt_fetch_node(DVT_BUF_ARG lv, v);
                     stack_mask[dp + 1u] = n.mask;
                     stack_a[dp + 1u] = n.a;
@@ -1077,24 +1102,15 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             kt = xt;
             ka = xa;
             kp = pa + size;
-            /* up while that plane is also the parent's far plane: to the lowest clear bit of
-             * the coordinate at or above h (pa < 2^L, so one exists) */
-            if (((pa >> h) & 1u) != 0u) {
-                h = h + DVT_FIND_LSB(~(pa >> h));
+            /* up while that plane is also the parent's far plane */
+            while (((pa >> h) & 1u) != 0u) {
+                h = h + 1u;
                 if (h >= s.levels) return r;
-                dp = s.levels - 1u - h;
-                if (dp < s.inner) {
-                    n.mask = stack_mask[dp];
-                    n.a = stack_a[dp];
-#ifndef DACVOX_SVDAG32
-                    n.b = stack_b[dp];
-#endif
-                }
-                size = 1u << h;
-                p.x = p.x & ~(size - 1u);
-                p.y = p.y & ~(size - 1u);
-                p.z = p.z & ~(size - 1u);
             }
+            size = 1u << h;
+            p.x = p.x & ~(size - 1u);
+            p.y = p.y & ~(size - 1u);
+            p.z = p.z & ~(size - 1u);
             if (xa == 0) p.x = p.x + size;
             else if (xa == 1) p.y = p.y + size;
             else p.z = p.z + size;
@@ -1122,15 +1138,15 @@ DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
     r.x = DVT_U(cell.x - s.org.x);
     r.y = DVT_U(cell.y - s.org.y);
     r.z = DVT_U(cell.z - s.org.z);
-    lv = dvt_level_get(DVT_BUF_ARG s, 0u);
+    lv = dvt_level_get(DVT_BUF_ARG 0u);
     n = dvt_root(DVT_BUF_ARG lv, s);
     for (dvt_uint k = 0u; k < s.inner; k++) {
         dvt_uint bit = s.levels - 1u - k;
         dvt_uint c = ((r.x >> bit) & 1u) | (((r.y >> bit) & 1u) << 1) | (((r.z >> bit) & 1u) << 2);
         if (((n.mask >> c) & 1u) == 0u) return 0u;
-        v = dvt_child(DVT_BUF_ARG lv, n, c);
+        v = dvt_child(DVT_BUF_ARG lv, dvt_ready_node(DVT_BUF_ARG lv, n), c);
         if (k + 1u < s.inner) {
-            lv = dvt_level_get(DVT_BUF_ARG s, k + 1u);
+            lv = dvt_level_get(DVT_BUF_ARG k + 1u);
             n = dvt_fetch_node(DVT_BUF_ARG lv, v);
         }
     }

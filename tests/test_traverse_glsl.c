@@ -96,7 +96,7 @@ static void check_readers(const char *what, const uint32_t *words, size_t num_wo
         dv_dac_desc dd = dv_blob_dac_desc(words, k);
         for (node = 0; node < rd.count; node++) {
             uint32_t mask, base;
-            dvt_node n = dvt_fetch_node(&b, dvt_level_get(&b, s, k), node);
+            dvt_node n = dvt_ready_node(&b, dvt_level_get(&b, k), dvt_fetch_node(&b, dvt_level_get(&b, k), node));
             dv_rank_mask_and_base(words, rd, node, &mask, &base);
             bad += (n.mask & 0xFFu) != mask || n.a != base;
             if (dv_blob_record(words, k, DV_BLOB_DIR_UNIQUE)) {
@@ -106,9 +106,9 @@ static void check_readers(const char *what, const uint32_t *words, size_t num_wo
             }
             for (c = 0; c < 8; c++)
                 if (mask >> c & 1u)
-                    bad += dvt_child(&b, dvt_level_get(&b, s, k), n, c) != dv_blob_child(words, k, node, mask, base, c);
+                    bad += dvt_child(&b, dvt_level_get(&b, k), n, c) != dv_blob_child(words, k, node, mask, base, c);
         }
-        for (i = 0; i < dd.count; i++) bad += dvt_dac_get(&b, dvt_level_get(&b, s, k), i) != dv_dac_get(words, dd, i);
+        for (i = 0; i < dd.count; i++) bad += dvt_dac_get(&b, dvt_level_get(&b, k), i) != dv_dac_get(words, dd, i);
     }
     /* leaves: every record of the table (inline masks: every mask value) */
     leaf_count = s.kind == DVT_LEAF_INLINE ? 256u : words[DV_BLOB_HDR_LEAF_COUNT];

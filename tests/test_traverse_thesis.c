@@ -59,7 +59,7 @@ static void check_readers(const char *what, const dv_thesis *t, const dv_thesis_
     s = dvt_read_scene(&b);
     CHECK(s.levels == t->levels && s.inner == t->levels - 1 && s.leaf_log2 == 1);
     CHECK(s.org.x == t->origin[0] && s.org.y == t->origin[1] && s.org.z == t->origin[2]);
-    lv = dvt_level_get(&b, s, 0);
+    lv = dvt_level_get(&b, 0);
     for (v = 0; v < t->word_count; v++) bad += dvt_dac_get(&b, lv, v) != t->words[v];
     CHECK_MSG(bad == 0, "%s: %lu DAC values differ from the array's words", what, (unsigned long)bad);
     /* nodes: from the root, each stored node once */
@@ -70,7 +70,7 @@ static void check_readers(const char *what, const dv_thesis *t, const dv_thesis_
         dvt_node n = dvt_fetch_node(&b, lv, at);
         uint32_t mask = t->words[at] & 0xFFu;
         nodes++;
-        bad += n.mask != mask || n.a != at;
+        bad += (n.mask & 0xFFu) != mask || n.a != at;
         if (depth[at] + 1u == t->levels) { /* a 2^3 leaf of the skeleton */
             dvt_leaf f = dvt_fetch_leaf(&b, s, at);
             leaf_nodes++;
