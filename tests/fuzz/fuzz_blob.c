@@ -2,8 +2,8 @@
  * partial word is dropped) go through dacvox_blob_validate. A blob that validates must then be
  * safe to use: stats, decoding (under a voxel limit), lookups at cells taken from the input and
  * around the box, and first-hit/any-hit rays and lookups through the traversal. Lookups through
- * the traversal must equal dacvox_blob_lookup, and in a blob that decodes (its header's count
- * and box are its cells') every ray hit must be a cell of that colour. A blob that fails
+ * the traversal must equal dacvox_blob_lookup, and every ray hit must be a cell of the header's
+ * box with the colour dacvox_blob_lookup gives it. A blob that fails
  * validation goes through the checked traversal (DACVOX_BOUNDS_CHECK, what a GPU tracing
  * unvalidated words runs): rays and lookups must return, hits lie in the header's box, and any
  * hit agree with first hit. Any disagreement aborts. */
@@ -24,8 +24,7 @@ static uint32_t word_at(const uint8_t *p)
 }
 
 /* A few cells: the box corners and centre, and cells named by the input's first words. */
-static void probe(const dacvox_traversal *tr, const uint32_t *w, size_t n, const dacvox_blob_stats *st,
-                  int consistent)
+static void probe(const dacvox_traversal *tr, const uint32_t *w, size_t n, const dacvox_blob_stats *st)
 {
     int32_t cells[3 * 12];
     uint8_t values[12];
@@ -58,10 +57,13 @@ static void probe(const dacvox_traversal *tr, const uint32_t *w, size_t n, const
         }
         if (k & 1) dir[k % 3] = 0.0f;
         if (dacvox_trace_first_hit(tr, origin, dir, INFINITY, &hit)) {
-            /* Lookups answer 0 outside the header's box, rays walk the DAG: they agree only
-             * when the header's box is the cells' (which decoding checks). */
+            /* Rays enter the DAG only inside the header's box, and lookups answer from the same
+             * DAG there, so a hit is a cell of the box with the colour its lookup gives, even
+             * when the box is wider than the cells (which decoding checks). */
             if (!hit.color) abort();
-            if (consistent && hit.color != dacvox_blob_lookup(w, hit.cell[0], hit.cell[1], hit.cell[2])) abort();
+            for (a = 0; a < 3; a++)
+                if (hit.cell[a] < lo[a] || hit.cell[a] > hi[a]) abort();
+            if (hit.color != dacvox_blob_lookup(w, hit.cell[0], hit.cell[1], hit.cell[2])) abort();
             if (!dacvox_trace_any_hit(tr, origin, dir, INFINITY)) abort();
         }
     }
@@ -119,7 +121,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     dacvox_traversal tr;
     dacvox_voxel *vox = NULL;
     uint64_t count = 0;
-    int consistent = 0;
     if (!w) return 0;
     for (i = 0; i < n; i++) w[i] = word_at(data + 4 * i);
     if (dacvox_blob_validate(w, n, NULL) != DACVOX_OK) {
@@ -137,10 +138,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         for (j = 0; j < count && j < 256; j++)
             if (dacvox_blob_lookup(w, vox[j].x, vox[j].y, vox[j].z) != vox[j].c) abort();
         if (count != st.voxels) abort();
-        consistent = 1;
     }
     dacvox_free(NULL, vox);
-    probe(&tr, w, n, &st, consistent);
+    probe(&tr, w, n, &st);
     free(w);
     return 0;
 }
