@@ -303,6 +303,20 @@ static void test_render_png(void)
         free(one);
         free(many);
     }
+    /* --define: only with --gpu, and only NAME or NAME=VALUE (checked before any work) */
+    {
+        static const char *const specs[3] = {"DACVOX_BOUNDS_CHECK", "A;B", "1X=2"};
+        static const char *const why[3] = {"--define needs --gpu", "--define takes NAME", "--define takes NAME"};
+        const char *a[8] = {"dacvox", "render", NULL, "-o", NULL, "--define", NULL, "--gpu"};
+        int k;
+        a[2] = scene;
+        a[4] = png_path;
+        for (k = 0; k < 3; k++) {
+            a[6] = specs[k];
+            CHECK(run_cli(NULL, k == 0 ? 7 : 8, a) == 1);
+            CHECK_MSG(strstr(err_text, why[k]) != NULL, "render --define %s: %s", specs[k], err_text);
+        }
+    }
 }
 
 static void test_render_atomic(void)

@@ -1,7 +1,10 @@
 /* render --gpu against the CPU renderer: the same camera on generated scenes and corpus models,
  * our blob, SVDAG32 and the thesis DAC, with and without shadows; the images must match closely (mean absolute
- * difference per channel below 0.5 of 255) and so must the ray counts. Skips (77) when no GL
- * 4.3 context can be made (or the CLI was built without tools/gpu). */
+ * difference per channel below 0.5 of 255) and so must the ray counts. Then --define: the
+ * switch lines it builds, our blob's shader with checked mode and shared levels (same images),
+ * a step cap of 1 (every ray misses: the switches reach the shader) and a switch that breaks
+ * the compile (an error, not a crash). Skips (77) when no GL 4.3 context can be made (or the
+ * CLI was built without tools/gpu), after the define checks. */
 #include "harness.h"
 
 #include "cli_render.h"
@@ -69,6 +72,31 @@ static void compare(cli_gpu *gpu, const cli_scene *s, cli_structure which, doubl
     if (shadows) CHECK(a.shadow_rays > 0);
 }
 
+/* cli_gpu_add_define: the lines it writes, and what it refuses. */
+static void check_add_define(void)
+{
+    static const char *const bad[] = {"", "1X", "A=", "A=B C", "A;B", "A=\"x\"", "A B", "=1", "A=1=2", "A.B"};
+    char d[CLI_GPU_DEFINES_SIZE], name[80];
+    size_t i, added = 0;
+    d[0] = '\0';
+    CHECK(cli_gpu_add_define(d, "DACVOX_BOUNDS_CHECK"));
+    CHECK(cli_gpu_add_define(d, "DACVOX_MAX_STEPS=4096u"));
+    CHECK(cli_gpu_add_define(d, "_x9=1.5"));
+    CHECK_MSG(!strcmp(d, "#define DACVOX_BOUNDS_CHECK 1\n#define DACVOX_MAX_STEPS 4096u\n#define _x9 1.5\n"), "got %s", d);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        CHECK_MSG(!cli_gpu_add_define(d, bad[i]), "accepted '%s'", bad[i]);
+    }
+    CHECK(!cli_gpu_add_define(d, NULL));
+    memset(name, 'A', 65);
+    name[65] = '\0';
+    CHECK(!cli_gpu_add_define(d, name));
+    name[64] = '\0';
+    CHECK(cli_gpu_add_define(d, name));
+    /* the buffer fills up: refused once it would not fit, and left NUL-terminated */
+    while (cli_gpu_add_define(d, name)) added++;
+    CHECK(added > 0 && strlen(d) < sizeof d);
+}
+
 static void compare_scene(cli_gpu *gpu, const char *spec)
 {
     cli_scene s;
@@ -89,6 +117,67 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
     compare(gpu, &s, CLI_THESIS, 300.0, 1);
     cli_scene_free(&s);
 }
+
+/* Our blob's shader with switches: checked mode (+ a generous cap) and shared levels render what
+ * the CPU renders; a cap of 1 step makes every ray miss (so the switches do reach the shader);
+ * a switch that breaks the compile is an error from the upload. */
+static void check_defines(void)
+{
+    static const char *const sets[3][2] = {
+        {"DACVOX_BOUNDS_CHECK", "DACVOX_MAX_STEPS=100000u"}, {"DACVOX_SHARED_LEVELS", NULL}, {"DACVOX_BOUNDS_CHECK", "DACVOX_MAX_STEPS=1u"}};
+    static uint8_t gl[W * H * 4];
+    cli_scene s;
+    cli_scene_request req;
+    cli_ctx ctx = quiet();
+    size_t k;
+    memset(&req, 0, sizeof req);
+    if (cli_scene_load(&ctx, "gen:menger:3", &req, &s)) {
+        CHECK_MSG(0, "cannot load gen:menger:3");
+        return;
+    }
+    for (k = 0; k < 4; k++) {
+        char d[CLI_GPU_DEFINES_SIZE];
+        cli_gpu *gpu = NULL;
+        dacvox_error e;
+        d[0] = '\0';
+        if (k < 3) {
+            CHECK(cli_gpu_add_define(d, sets[k][0]));
+            if (sets[k][1]) CHECK(cli_gpu_add_define(d, sets[k][1]));
+        } else {
+            CHECK(cli_gpu_add_define(d, "DACVOX_BUFFER_WORDS=no_such_uniform"));
+            CHECK(cli_gpu_add_define(d, "DACVOX_BOUNDS_CHECK"));
+        }
+        if (cli_gpu_open(&gpu, d, &e) != DACVOX_OK) {
+            CHECK_MSG(0, "cli_gpu_open with switches: %s", e.message);
+            break;
+        }
+        if (k < 2) {
+            compare(gpu, &s, CLI_OURS, 30.0, 0);
+            compare(gpu, &s, CLI_OURS, 210.0, 1);
+        } else if (k == 2) {
+            dacvox_camera cam;
+            dacvox_render_options opt;
+            dacvox_render_stats st;
+            memset(&cam, 0, sizeof cam);
+            cam.fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
+            cam.width = W;
+            cam.height = H;
+            CHECK_STATUS(dacvox_camera_orbit(&cam, s.bbox_min, s.bbox_max, 30.0, 25.0, 0.6, NULL), DACVOX_OK);
+            dacvox_render_options_defaults(&opt);
+            CHECK_STATUS(cli_gpu_upload(gpu, &s, CLI_OURS, NULL), DACVOX_OK);
+            CHECK_STATUS(cli_gpu_frame(gpu, &cam, &opt, NULL, gl, &st, NULL), DACVOX_OK);
+            printf("%-22s ours with a 1-step cap: %llu hits\n", s.name, (unsigned long long)st.hits);
+            CHECK_MSG(st.hits == 0, "a 1-step cap still gave %llu hits", (unsigned long long)st.hits);
+        } else {
+            memset(&e, 0, sizeof e);
+            CHECK(cli_gpu_upload(gpu, &s, CLI_OURS, &e) != DACVOX_OK);
+            printf("a switch that breaks the shader: %s\n", e.message);
+            CHECK(e.message[0] != '\0');
+        }
+        cli_gpu_close(gpu);
+    }
+    cli_scene_free(&s);
+}
 #endif
 
 int main(void)
@@ -97,7 +186,8 @@ int main(void)
     cli_gpu *gpu = NULL;
     dacvox_error e;
     const char *corpus = tu_corpus_dir();
-    if (cli_gpu_open(&gpu, &e) != DACVOX_OK) return tu_skip("test_cli_render_gpu", e.message);
+    check_add_define();
+    if (cli_gpu_open(&gpu, NULL, &e) != DACVOX_OK) return tu_skip("test_cli_render_gpu", e.message);
     printf("GPU: %s\n", cli_gpu_renderer(gpu));
     compare_scene(gpu, "gen:menger:3");
     compare_scene(gpu, "gen:terrain:64:5");
@@ -112,6 +202,7 @@ int main(void)
         }
     }
     cli_gpu_close(gpu);
+    check_defines();
     return tu_finish("test_cli_render_gpu");
 #else
     return tu_skip("test_cli_render_gpu", "the CLI was built without tools/gpu");

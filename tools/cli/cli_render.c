@@ -52,10 +52,11 @@ typedef struct render_args {
     uint32_t width, height;
     int have_eye, have_target, have_up, have_orbit, have_fov;
     double eye[3], target[3], up[3], fov, orbit, elevation, distance;
-    int shadows, gpu;
+    int shadows, gpu, have_defines;
     long long threads;
     cli_structure which;
     cli_scene_request req;
+    char defines[CLI_GPU_DEFINES_SIZE];
 } render_args;
 
 static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
@@ -112,6 +113,11 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
             if (!cli_parse_baseline(v, &a->which, &a->req))
                 return cli_fail(ctx, "render: --baseline takes 'svdag32' or 'thesis'");
             i++;
+        } else if (!strcmp(s, "--define")) {
+            if (!cli_gpu_add_define(a->defines, v))
+                return cli_fail(ctx, "render: --define takes NAME or NAME=VALUE (letters, digits, '_', '.')");
+            a->have_defines = 1;
+            i++;
         } else if (!strcmp(s, "--shadows")) a->shadows = 1;
         else if (!strcmp(s, "--gpu")) a->gpu = 1;
         else if (!strcmp(s, "--geometry-only")) a->req.geometry_only = 1;
@@ -122,6 +128,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
     }
     if (!a->path) return cli_fail(ctx, "render: missing input file");
     if (!a->out) return cli_fail(ctx, "render: missing -o OUT.png");
+    if (a->have_defines && !a->gpu) return cli_fail(ctx, "render: --define needs --gpu");
     if (a->have_eye != a->have_target) return cli_fail(ctx, "render: --eye and --target go together");
     if (a->have_eye && a->have_orbit) return cli_fail(ctx, "render: --orbit and --eye/--target exclude each other");
     if (a->have_up && !a->have_eye) return cli_fail(ctx, "render: --up needs --eye and --target");
@@ -170,7 +177,7 @@ int cli_cmd_render(cli_ctx *ctx, int argc, char **argv)
         goto done;
     }
     if (a.gpu) {
-        st = cli_render_gpu(&scene, a.which, &cam, &opt, rgba, &e);
+        st = cli_render_gpu(&scene, a.which, a.defines, &cam, &opt, rgba, &e);
         if (st != DACVOX_OK) {
             cli_fail_status(ctx, "render: GPU", st, &e);
             goto done;

@@ -70,11 +70,22 @@ unsigned cli_cpu_count(void);
 double cli_now(void);
 
 /* ---- GPU rendering (cli_render_gpu.c; only when built with tools/gpu: DACVOX_CLI_GPU) ---- */
+
+/* Switches of glsl/dacvox.glsl for our blob's shader (--define of render and bench): lines
+ * "#define NAME VALUE", NUL-terminated, at most CLI_GPU_DEFINES_SIZE bytes. */
+#define CLI_GPU_DEFINES_SIZE 1024
+/* Appends the line for spec "NAME" or "NAME=VALUE" (NAME a C identifier, VALUE letters, digits,
+ * '_' and '.'; 64 characters each at most). 1 on success; 0 for a bad spec or when it would not
+ * fit. */
+int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec);
+
 #if defined(DACVOX_CLI_GPU)
 /* A headless GL context with the render shaders compiled, and the scene buffers on the card. */
 typedef struct cli_gpu cli_gpu;
 
-dacvox_status cli_gpu_open(cli_gpu **gpu, dacvox_error *err);
+/* defines (may be NULL): cli_gpu_add_define's lines, put before the include in our blob's
+ * shader only (the baselines' shaders are compiled as always). */
+dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, dacvox_error *err);
 /* The GL renderer and version strings, for reports. */
 const char *cli_gpu_renderer(const cli_gpu *gpu);
 /* Uploads the scene's blob (CLI_OURS), its SVDAG32 or its thesis DAC and selects the matching shader. */
@@ -96,7 +107,7 @@ void cli_gpu_close(cli_gpu *gpu); /* NULL is a no-op */
 #endif
 
 /* One image on the GPU (open, upload, frame, close). Without GPU support: UNSUPPORTED. */
-dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const dacvox_camera *cam,
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, const dacvox_camera *cam,
                              const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err);
 
 /* ---- parsing helpers (cli_render.c) ---- */

@@ -11,6 +11,44 @@
 #include <stdlib.h>
 #include <string.h>
 
+static size_t define_part(const char *s, int name)
+{
+    size_t n = 0;
+    while (s[n] && s[n] != '=' && n <= 64) {
+        char c = s[n];
+        int letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+        int digit = c >= '0' && c <= '9';
+        if (!letter && !digit && (name || c != '.')) return 0;
+        if (name && n == 0 && digit) return 0;
+        n++;
+    }
+    return n <= 64 ? n : 0;
+}
+
+int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec)
+{
+    size_t name = spec ? define_part(spec, 1) : 0, value = 0, used = strlen(defines);
+    const char *v = "1";
+    if (name == 0) return 0;
+    if (spec[name] == '=') {
+        v = spec + name + 1;
+        value = define_part(v, 0);
+        if (value == 0 || v[value] != '\0') return 0;
+    } else if (spec[name] != '\0') {
+        return 0;
+    } else {
+        value = 1;
+    }
+    /* "#define " NAME " " VALUE "\n" and the NUL */
+    if (used + 8 + name + 1 + value + 2 > CLI_GPU_DEFINES_SIZE) return 0;
+    memcpy(defines + used, "#define ", 8);
+    memcpy(defines + used + 8, spec, name);
+    defines[used + 8 + name] = ' ';
+    memcpy(defines + used + 9 + name, v, value);
+    memcpy(defines + used + 9 + name + value, "\n", 2);
+    return 1;
+}
+
 #if defined(DACVOX_CLI_GPU)
 
 #include "dacvox_gpu.h"
@@ -93,6 +131,7 @@ struct cli_gpu {
     dacvox_gpu_program *program[CLI_STRUCTURES]; /* per cli_structure, compiled on first use */
     dacvox_gpu_buffer *scene, *image, *palette;
     cli_structure which;
+    char defines[CLI_GPU_DEFINES_SIZE]; /* our blob's switches (cli_gpu_add_define) */
     uint32_t *pixels;               /* readback, width * height words */
     size_t pixel_words;
     char describe[320];
@@ -110,12 +149,19 @@ static dacvox_status gpu_fail(dacvox_error *err, dacvox_status st, const char *m
     return st;
 }
 
-dacvox_status cli_gpu_open(cli_gpu **out, dacvox_error *err)
+dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, dacvox_error *err)
 {
     cli_gpu *g = (cli_gpu *)calloc(1, sizeof *g);
     dacvox_status st;
     *out = NULL;
     if (!g) return gpu_fail(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
+    if (defines) {
+        if (strlen(defines) >= sizeof g->defines) {
+            free(g);
+            return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "shader defines too long");
+        }
+        strcpy(g->defines, defines);
+    }
     st = dacvox_gpu_create(NULL, &g->gpu, err);
     if (st != DACVOX_OK) {
         free(g);
@@ -128,15 +174,14 @@ dacvox_status cli_gpu_open(cli_gpu **out, dacvox_error *err)
 
 const char *cli_gpu_renderer(const cli_gpu *gpu) { return gpu->describe; }
 
-/* Blob programs read the per-level descriptors from the blob (the GPU's caches keep them) unless
- * DACVOX_GPU_SHARED_LEVELS is set, which copies them into shared memory per work group first:
- * on an H200 that ran 1.3x to 2.4x slower (docs/PERFORMANCE.md). */
+/* Our blob's program gets the caller's switches (e.g. --define DACVOX_SHARED_LEVELS copies the
+ * per-level descriptors into shared memory per work group, which ran 1.3x to 2.4x slower on an
+ * H200 than reading them from the blob: docs/PERFORMANCE.md). */
 static dacvox_status program_for(cli_gpu *g, cli_structure which, dacvox_error *err)
 {
     const char *defines = which == CLI_SVDAG32 ? "#define DACVOX_SVDAG32 1\n"
                           : which == CLI_THESIS ? "#define DACVOX_THESIS 1\n"
-                          : getenv("DACVOX_GPU_SHARED_LEVELS") ? "#define DACVOX_SHARED_LEVELS 1\n"
-                                                                : "";
+                                                : g->defines;
     const char *sources[4];
     if (g->program[which]) return DACVOX_OK;
     sources[0] = SHADER_HEAD;
@@ -291,11 +336,11 @@ void cli_gpu_close(cli_gpu *g)
     free(g);
 }
 
-dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const dacvox_camera *cam,
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, const dacvox_camera *cam,
                              const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err)
 {
     cli_gpu *g = NULL;
-    dacvox_status st = cli_gpu_open(&g, err);
+    dacvox_status st = cli_gpu_open(&g, defines, err);
     if (st == DACVOX_OK) st = cli_gpu_upload(g, s, which, err);
     if (st == DACVOX_OK) st = cli_gpu_frame(g, cam, opt, NULL, rgba, NULL, err);
     cli_gpu_close(g);
@@ -304,11 +349,12 @@ dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const dacv
 
 #else
 
-dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const dacvox_camera *cam,
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, const dacvox_camera *cam,
                              const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err)
 {
     (void)s;
     (void)which;
+    (void)defines;
     (void)cam;
     (void)opt;
     (void)rgba;
