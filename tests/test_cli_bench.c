@@ -93,6 +93,7 @@ static void bench(int baseline)
     if (text) {
         text[size] = '\0';
         CHECK(strstr(text, "\"ratio_ours_thesis\"") != NULL);
+        CHECK(strstr(text, "\"gpu_defines\": []") != NULL); /* no --define */
         CHECK((strstr(text, "\"structure\": \"thesis\"") != NULL) == baseline);
         free(text);
     }

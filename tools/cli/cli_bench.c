@@ -310,8 +310,21 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
     if (a->json) {
         text t = {NULL, 0, 0, 0};
         text_printf(&t, "{\"dacvox\": \"%s\", \"width\": %u, \"height\": %u, \"frames\": %lld, \"warmup\": %lld, "
-                        "\"seed\": %llu, \"distance\": %g, \"rows\": [",
+                        "\"seed\": %llu, \"distance\": %g,",
                     dacvox_version_string(), a->width, a->height, a->frames, a->warmup, a->seed, a->distance);
+        {
+            /* --define lines as "NAME VALUE" strings (their characters need no JSON escape) */
+            const char *d = a->defines;
+            int first = 1;
+            text_printf(&t, "\n \"gpu_defines\": [");
+            while (*d) {
+                const char *end = strchr(d, '\n');
+                text_printf(&t, "%s\"%.*s\"", first ? "" : ", ", (int)(end - d - 8), d + 8);
+                first = 0;
+                d = end + 1;
+            }
+            text_printf(&t, "],\n \"rows\": [");
+        }
         for (i = 0; i < n; i++) {
             const bench_row *r = &rows[i];
             text_printf(&t, "%s\n  {\"scene\": \"%s\", \"structure\": \"%s\", \"device\": \"%s\", \"path\": \"%s\", "
