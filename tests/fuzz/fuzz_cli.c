@@ -5,12 +5,16 @@
  * fixed output path, all in a private temporary directory; generated scenes are kept small.
  * Output and messages go to /dev/null.
  *
+ * The option value also goes through --define's parser (cli_gpu_add_define) until its buffer
+ * is full.
+ *
  * Input: byte 0 the command, byte 1 option bits, byte 2 a generator parameter, byte 3 the
  * length (0..15) of an option value taken from the next bytes; the rest is the input file. */
 #if !defined(_WIN32) && !defined(_POSIX_C_SOURCE)
 #  define _POSIX_C_SOURCE 200809L
 #endif
 #include "cli.h"
+#include "cli_render.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -70,6 +74,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     value[vlen] = '\0';
     data += vlen;
     size -= vlen;
+    {
+        /* --define's spec parser on the value: accepted or not, the lines stay in their buffer */
+        char defines[CLI_GPU_DEFINES_SIZE];
+        int n = 0;
+        defines[0] = '\0';
+        while (n < 200 && cli_gpu_add_define(defines, value)) n++;
+        if (strlen(defines) >= sizeof defines) abort();
+    }
 
     f = fopen(in_path, "wb");
     if (!f) return 0;
