@@ -7,6 +7,7 @@
  * CLI was built without tools/gpu), after the define checks. */
 #include "harness.h"
 
+#include "cli.h"
 #include "cli_render.h"
 
 #include <math.h>
@@ -25,6 +26,16 @@ static cli_ctx quiet(void)
     return c;
 }
 
+/* The tests' view of s: W x H, elevation 25, close enough that the model covers much of it. */
+static void view(const cli_scene *s, double azimuth, dacvox_camera *cam)
+{
+    memset(cam, 0, sizeof *cam);
+    cam->fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
+    cam->width = W;
+    cam->height = H;
+    CHECK_STATUS(dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, azimuth, 25.0, 0.6, NULL), DACVOX_OK);
+}
+
 static void compare(cli_gpu *gpu, const cli_scene *s, cli_structure which, double azimuth, int shadows)
 {
     static uint8_t cpu[W * H * 4], gl[W * H * 4];
@@ -35,12 +46,7 @@ static void compare(cli_gpu *gpu, const cli_scene *s, cli_structure which, doubl
     cli_ctx ctx = quiet();
     double sum = 0.0;
     uint32_t i, differ = 0, background = 0;
-    memset(&cam, 0, sizeof cam);
-    cam.fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
-    cam.width = W;
-    cam.height = H;
-    /* Close enough that the model covers much of the view. */
-    CHECK_STATUS(dacvox_camera_orbit(&cam, s->bbox_min, s->bbox_max, azimuth, 25.0, 0.6, NULL), DACVOX_OK);
+    view(s, azimuth, &cam);
     dacvox_render_options_defaults(&opt);
     opt.shadows = shadows;
     CHECK(cli_scene_tracer(&ctx, s, which, &tr) == 0);
@@ -158,11 +164,7 @@ static void check_defines(void)
             dacvox_camera cam;
             dacvox_render_options opt;
             dacvox_render_stats st;
-            memset(&cam, 0, sizeof cam);
-            cam.fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
-            cam.width = W;
-            cam.height = H;
-            CHECK_STATUS(dacvox_camera_orbit(&cam, s.bbox_min, s.bbox_max, 30.0, 25.0, 0.6, NULL), DACVOX_OK);
+            view(&s, 30.0, &cam);
             dacvox_render_options_defaults(&opt);
             CHECK_STATUS(cli_gpu_upload(gpu, &s, CLI_OURS, NULL), DACVOX_OK);
             CHECK_STATUS(cli_gpu_frame(gpu, &cam, &opt, NULL, gl, &st, NULL), DACVOX_OK);
@@ -177,6 +179,34 @@ static void check_defines(void)
         cli_gpu_close(gpu);
     }
     cli_scene_free(&s);
+}
+
+/* bench --gpu --define: the switches are printed and recorded in the JSON; --define without
+ * --gpu is a usage error. */
+static void check_bench_defines(void)
+{
+    char json[512], *text;
+    const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "1", "--warmup", "0",
+                          "--paths", "orbit", "--rays", "primary", "--cpu", "none", "--no-baseline", "--define",
+                          "DACVOX_MAX_STEPS=100000u", "--define", "DACVOX_BOUNDS_CHECK", "--json", NULL, "--gpu"};
+    FILE *out = tmpfile(), *err = tmpfile();
+    size_t size = 0;
+    snprintf(json, sizeof json, "%s", tu_tmp_path("bench_defines.json"));
+    args[21] = json;
+    CHECK(out && err);
+    if (!out || !err) return;
+    CHECK(dacvox_cli_run(23, (char **)args, out, err) == 0);
+    text = (char *)tu_read_file(json, &size);
+    CHECK(text != NULL);
+    if (text) {
+        text[size] = '\0';
+        CHECK_MSG(strstr(text, "\"gpu_defines\": [\"DACVOX_MAX_STEPS 100000u\", \"DACVOX_BOUNDS_CHECK 1\"]") != NULL,
+                  "%.200s", text);
+        free(text);
+    }
+    CHECK(dacvox_cli_run(22, (char **)args, out, err) == 1); /* the same without --gpu */
+    fclose(out);
+    fclose(err);
 }
 #endif
 
@@ -203,6 +233,7 @@ int main(void)
     }
     cli_gpu_close(gpu);
     check_defines();
+    check_bench_defines();
     return tu_finish("test_cli_render_gpu");
 #else
     return tu_skip("test_cli_render_gpu", "the CLI was built without tools/gpu");
