@@ -558,6 +558,16 @@ DVT_FN dvt_uint dvt_nonzero_bytes(dvt_uint w)
            ((w & 0xFF000000u) != 0u ? 8u : 0u);
 }
 
+/* Header words w, w + 1, w + 2 as the int32 vector they store (an origin or a box corner). */
+DVT_FN dvt_ivec3 dvt_read_ivec3(DVT_BUF_PARAM dvt_uint w)
+{
+    dvt_ivec3 v;
+    v.x = DVT_AS_INT(DVT_READ_HDR(w));
+    v.y = DVT_AS_INT(DVT_READ_HDR(w + 1u));
+    v.z = DVT_AS_INT(DVT_READ_HDR(w + 2u));
+    return v;
+}
+
 #ifdef DACVOX_SVDAG32
 DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
 {
@@ -568,15 +578,9 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.kind = DVT_LEAF_GEOM4;
     s.leaves = 0u;
     s.root = DVT_READ_HDR(DVT_SVDAG32_ROOT);
-    s.org.x = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN));
-    s.org.y = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN + 1u));
-    s.org.z = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_ORIGIN + 2u));
-    s.bmin.x = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MIN));
-    s.bmin.y = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MIN + 1u));
-    s.bmin.z = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MIN + 2u));
-    s.bmax.x = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MAX));
-    s.bmax.y = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MAX + 1u));
-    s.bmax.z = DVT_AS_INT(DVT_READ_HDR(DVT_SVDAG32_BBOX_MAX + 2u));
+    s.org = dvt_read_ivec3(DVT_BUF_ARG DVT_SVDAG32_ORIGIN);
+    s.bmin = dvt_read_ivec3(DVT_BUF_ARG DVT_SVDAG32_BBOX_MIN);
+    s.bmax = dvt_read_ivec3(DVT_BUF_ARG DVT_SVDAG32_BBOX_MAX);
     return s;
 }
 
@@ -632,15 +636,9 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.kind = DVT_LEAF_COLOR2; /* colour 2^3, read by the thesis readers below */
     s.leaves = 0u;
     s.root = 0u;
-    s.org.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN));
-    s.org.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN + 1u));
-    s.org.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_ORIGIN + 2u));
-    s.bmin.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MIN));
-    s.bmin.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MIN + 1u));
-    s.bmin.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MIN + 2u));
-    s.bmax.x = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX));
-    s.bmax.y = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX + 1u));
-    s.bmax.z = DVT_AS_INT(DVT_READ_HDR(DVT_THESIS_BBOX_MAX + 2u));
+    s.org = dvt_read_ivec3(DVT_BUF_ARG DVT_THESIS_ORIGIN);
+    s.bmin = dvt_read_ivec3(DVT_BUF_ARG DVT_THESIS_BBOX_MIN);
+    s.bmax = dvt_read_ivec3(DVT_BUF_ARG DVT_THESIS_BBOX_MAX);
     return s;
 }
 
@@ -712,15 +710,9 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     }
     s.leaves = DVT_READ_HDR(DV_BLOB_HDR_LEAVES_OFFSET);
     s.root = 0u;
-    s.org.x = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN));
-    s.org.y = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN + 1u));
-    s.org.z = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_ORIGIN + 2u));
-    s.bmin.x = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MIN));
-    s.bmin.y = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MIN + 1u));
-    s.bmin.z = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MIN + 2u));
-    s.bmax.x = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MAX));
-    s.bmax.y = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MAX + 1u));
-    s.bmax.z = DVT_AS_INT(DVT_READ_HDR(DV_BLOB_HDR_BBOX_MAX + 2u));
+    s.org = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_ORIGIN);
+    s.bmin = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_BBOX_MIN);
+    s.bmax = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_BBOX_MAX);
     return s;
 }
 

@@ -32,7 +32,7 @@ typedef struct bench_args {
     int variants[2];        /* [0] primary, [1] shadow */
     unsigned threads[BENCH_MAX_THREAD_COUNTS];
     int thread_counts;
-    int gpu, baseline, have_defines;
+    int gpu, baseline;
     char defines[CLI_GPU_DEFINES_SIZE]; /* --define: switches of our blob's GPU shader */
     unsigned long long seed;
     double distance;        /* scale of every path's camera distance (BENCH_DISTANCE by default) */
@@ -194,7 +194,6 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
         } else if (!strcmp(s, "--define")) {
             if (!cli_gpu_add_define(a->defines, v))
                 return cli_fail(ctx, "bench: --define takes NAME or NAME=VALUE (letters, digits, '_', '.')");
-            a->have_defines = 1;
             i++;
         } else if (!strcmp(s, "--gpu")) a->gpu = 1;
         else if (!strcmp(s, "--no-baseline")) a->baseline = 0;
@@ -206,7 +205,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
         else a->scenes[a->scene_count++] = s;
     }
     if (!a->scene_count) return cli_fail(ctx, "bench: no scene given (FILE.vox, FILE.dacvox or gen:KIND:N)");
-    if (a->have_defines && !a->gpu) return cli_fail(ctx, "bench: --define needs --gpu");
+    if (a->defines[0] && !a->gpu) return cli_fail(ctx, "bench: --define needs --gpu");
     if (!a->thread_counts && !a->gpu) return cli_fail(ctx, "bench: nothing to run (--cpu none and no --gpu)");
 #if !defined(DACVOX_CLI_GPU)
     if (a->gpu) return cli_fail(ctx, "bench: --gpu: this dacvox was built without GPU support");
@@ -505,7 +504,7 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
             return cli_fail_status(ctx, "bench: GPU", st, &e);
         }
         fprintf(ctx->err, "bench: GPU: %s\n", cli_gpu_renderer(gpu));
-        if (a.have_defines) fprintf(ctx->err, "bench: our blob's shader with:\n%s", a.defines);
+        if (a.defines[0]) fprintf(ctx->err, "bench: our blob's shader with:\n%s", a.defines);
     }
 #endif
     for (i = 0; i < a.scene_count; i++) {

@@ -52,7 +52,7 @@ typedef struct render_args {
     uint32_t width, height;
     int have_eye, have_target, have_up, have_orbit, have_fov;
     double eye[3], target[3], up[3], fov, orbit, elevation, distance;
-    int shadows, gpu, have_defines;
+    int shadows, gpu;
     long long threads;
     cli_structure which;
     cli_scene_request req;
@@ -116,7 +116,6 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
         } else if (!strcmp(s, "--define")) {
             if (!cli_gpu_add_define(a->defines, v))
                 return cli_fail(ctx, "render: --define takes NAME or NAME=VALUE (letters, digits, '_', '.')");
-            a->have_defines = 1;
             i++;
         } else if (!strcmp(s, "--shadows")) a->shadows = 1;
         else if (!strcmp(s, "--gpu")) a->gpu = 1;
@@ -128,7 +127,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
     }
     if (!a->path) return cli_fail(ctx, "render: missing input file");
     if (!a->out) return cli_fail(ctx, "render: missing -o OUT.png");
-    if (a->have_defines && !a->gpu) return cli_fail(ctx, "render: --define needs --gpu");
+    if (a->defines[0] && !a->gpu) return cli_fail(ctx, "render: --define needs --gpu");
     if (a->have_eye != a->have_target) return cli_fail(ctx, "render: --eye and --target go together");
     if (a->have_eye && a->have_orbit) return cli_fail(ctx, "render: --orbit and --eye/--target exclude each other");
     if (a->have_up && !a->have_eye) return cli_fail(ctx, "render: --up needs --eye and --target");
