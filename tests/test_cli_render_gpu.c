@@ -124,6 +124,54 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
     cli_scene_free(&s);
 }
 
+/* Each structure keeps its own buffers: two different scenes uploaded as two structures of one
+ * context render, when selected in turn, what each renders alone; selecting a structure never
+ * uploaded is an error. (bench alternates structures this way.) */
+static void check_select(void)
+{
+    static uint8_t alone[2][W * H * 4], turn[W * H * 4];
+    static const char *const specs[2] = {"gen:menger:3", "gen:shell:40"};
+    static const cli_structure which[2] = {CLI_OURS, CLI_SVDAG32};
+    cli_scene s[2];
+    cli_scene_request req;
+    cli_ctx ctx = quiet();
+    dacvox_camera cam[2];
+    cli_gpu *gpu = NULL;
+    dacvox_error e;
+    int k, round;
+    memset(&req, 0, sizeof req);
+    req.want_svdag32 = 1;
+    for (k = 0; k < 2; k++)
+        if (cli_scene_load(&ctx, specs[k], &req, &s[k])) {
+            CHECK_MSG(0, "cannot load %s", specs[k]);
+            if (k) cli_scene_free(&s[0]);
+            return;
+        }
+    for (k = 0; k < 2; k++) {
+        view(&s[k], 30.0, &cam[k]);
+        CHECK_STATUS(cli_render_gpu(&s[k], which[k], NULL, &cam[k], NULL, alone[k], NULL), DACVOX_OK);
+    }
+    CHECK(memcmp(alone[0], alone[1], sizeof alone[0]) != 0); /* else the test proves nothing */
+    CHECK_STATUS(cli_gpu_open(&gpu, NULL, NULL), DACVOX_OK);
+    if (!gpu) goto out;
+    for (k = 0; k < 2; k++) CHECK_STATUS(cli_gpu_upload(gpu, &s[k], which[k], NULL), DACVOX_OK);
+    memset(&e, 0, sizeof e);
+    CHECK_STATUS(cli_gpu_select(gpu, CLI_THESIS, &e), DACVOX_ERROR_INVALID_ARGUMENT);
+    printf("selecting a structure never uploaded: %s\n", e.message);
+    for (round = 0; round < 4; round++) {
+        k = round & 1;
+        memset(turn, 0, sizeof turn);
+        CHECK_STATUS(cli_gpu_select(gpu, which[k], NULL), DACVOX_OK);
+        CHECK_STATUS(cli_gpu_frame(gpu, &cam[k], NULL, NULL, turn, NULL, NULL), DACVOX_OK);
+        CHECK_MSG(memcmp(turn, alone[k], sizeof turn) == 0, "round %d: %s as %s differs from its own render",
+                  round, specs[k], cli_structure_name(which[k]));
+    }
+    printf("two structures kept on the card: each renders as alone, 4 turns\n");
+    cli_gpu_close(gpu);
+out:
+    for (k = 0; k < 2; k++) cli_scene_free(&s[k]);
+}
+
 /* Our blob's shader with switches: checked mode (+ a generous cap) and shared levels render what
  * the CPU renders; a cap of 1 step makes every ray miss (so the switches do reach the shader);
  * a switch that breaks the compile is an error from the upload. */
@@ -208,6 +256,51 @@ static void check_bench_defines(void)
     fclose(out);
     fclose(err);
 }
+/* Occurrences of needle in text. */
+static int count(const char *text, const char *needle)
+{
+    int n = 0;
+    for (; (text = strstr(text, needle)) != NULL; text++) n++;
+    return n;
+}
+
+/* bench --gpu with the baselines: the three structures take turns, and each GPU row holds its
+ * own frames (frames x pixels primary rays) and the same hits (same cells, same cameras);
+ * --warmup-seconds is recorded, and refused out of range. */
+static void check_bench_turns(void)
+{
+    char json[512], *text;
+    const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "3", "--warmup", "1",
+                          "--warmup-seconds", "0.05", "--paths", "orbit,random", "--rays", "primary", "--cpu", "none",
+                          "--json", NULL, "--gpu"};
+    FILE *out = tmpfile(), *err = tmpfile();
+    size_t size = 0;
+    snprintf(json, sizeof json, "%s", tu_tmp_path("bench_turns.json"));
+    args[18] = json;
+    CHECK(out && err);
+    if (!out || !err) return;
+    CHECK(dacvox_cli_run(20, (char **)args, out, err) == 0);
+    text = (char *)tu_read_file(json, &size);
+    CHECK(text != NULL);
+    if (text) {
+        const char *p = text;
+        unsigned long long hits[6];
+        int n = 0, i;
+        text[size] = '\0';
+        CHECK(strstr(text, "\"warmup_seconds\": 0.05,") != NULL);
+        CHECK_MSG(count(text, "\"device\": \"gpu\"") == 6 && count(text, "\"primary_rays\": 768,") == 6, "%.400s", text);
+        while (n < 6 && (p = strstr(p, "\"hits\": ")) != NULL) hits[n++] = strtoull(p += 9, NULL, 10);
+        CHECK(n == 6);
+        /* rows: ours orbit, ours random, svdag32 orbit, ... */
+        for (i = 2; i < n; i++) CHECK_MSG(hits[i] == hits[i % 2], "row %d: %llu hits, not %llu", i, hits[i], hits[i % 2]);
+        CHECK(n == 6 && hits[0] > 0 && hits[1] > 0);
+        free(text);
+    }
+    args[10] = "61";
+    CHECK(dacvox_cli_run(20, (char **)args, out, err) == 1);
+    fclose(out);
+    fclose(err);
+}
 #endif
 
 int main(void)
@@ -232,8 +325,10 @@ int main(void)
         }
     }
     cli_gpu_close(gpu);
+    check_select();
     check_defines();
     check_bench_defines();
+    check_bench_turns();
     return tu_finish("test_cli_render_gpu");
 #else
     return tu_skip("test_cli_render_gpu", "the CLI was built without tools/gpu");

@@ -31,7 +31,7 @@ static const cli_command commands[] = {
      "                  [--orbit DEG] [--elevation DEG] [--distance X] [--shadows] [--gpu] [--threads N]\n"
      "                  [--baseline svdag32|thesis] [--define NAME[=VALUE]]..."},
     {"bench", cli_cmd_bench,
-     "bench SCENE... [--size WxH] [--frames N] [--warmup N] [--paths orbit,approach,random]\n"
+     "bench SCENE... [--size WxH] [--frames N] [--warmup N] [--warmup-seconds S] [--paths orbit,approach,random]\n"
      "                  [--rays primary,shadow] [--cpu 1,2|none] [--gpu] [--no-baseline] [--seed S]\n"
      "                  [--distance X] [--geometry-only] [--csv FILE] [--json FILE] [--define NAME[=VALUE]]...\n"
      "                  Mrays/s, ours vs SVDAG32 vs the thesis DAC; --define: a glsl/dacvox.glsl switch\n"

@@ -22,12 +22,15 @@ static const char *const path_names[PATH_COUNT] = {"orbit", "approach", "random"
 #define BENCH_DISTANCE 0.25
 #define BENCH_APPROACH_FAR 4.0  /* approach path: from 4x to 0.5x that distance */
 #define BENCH_APPROACH_NEAR 0.5
+/* GPU warm-up per scene, path and variant: long enough for the card's clocks to climb */
+#define BENCH_WARM_SECONDS 0.5
 #define BENCH_MAX_THREAD_COUNTS 8
 #define BENCH_MAX_SCENES 64
 
 typedef struct bench_args {
     uint32_t width, height;
     long long frames, warmup;
+    double warm_seconds;    /* GPU: the warm-up rounds last at least this long */
     int paths[PATH_COUNT];
     int variants[2];        /* [0] primary, [1] shadow */
     unsigned threads[BENCH_MAX_THREAD_COUNTS];
@@ -149,6 +152,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     a->height = 1080;
     a->frames = 36;
     a->warmup = 2;
+    a->warm_seconds = BENCH_WARM_SECONDS;
     a->paths[0] = a->paths[1] = a->paths[2] = 1;
     a->variants[0] = a->variants[1] = 1;
     a->threads[0] = 1;
@@ -167,6 +171,10 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
             i++;
         } else if (!strcmp(s, "--warmup")) {
             if (!cli_parse_i64(v, 0, 1000, &a->warmup)) return cli_fail(ctx, "bench: --warmup needs 0..1000");
+            i++;
+        } else if (!strcmp(s, "--warmup-seconds")) {
+            if (!cli_parse_double(v, &a->warm_seconds) || !(a->warm_seconds >= 0.0 && a->warm_seconds <= 60.0))
+                return cli_fail(ctx, "bench: --warmup-seconds needs 0..60");
             i++;
         } else if (!strcmp(s, "--paths")) {
             if (!parse_list(v, path_names, PATH_COUNT, a->paths))
@@ -309,8 +317,9 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
     if (a->json) {
         text t = {NULL, 0, 0, 0};
         text_printf(&t, "{\"dacvox\": \"%s\", \"width\": %u, \"height\": %u, \"frames\": %lld, \"warmup\": %lld, "
-                        "\"seed\": %llu, \"distance\": %g,",
-                    dacvox_version_string(), a->width, a->height, a->frames, a->warmup, a->seed, a->distance);
+                        "\"warmup_seconds\": %g, \"seed\": %llu, \"distance\": %g,",
+                    dacvox_version_string(), a->width, a->height, a->frames, a->warmup, a->warm_seconds, a->seed,
+                    a->distance);
         {
             /* --define lines as "NAME VALUE" strings (their characters need no JSON escape) */
             const char *d = a->defines;
@@ -396,25 +405,27 @@ static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const 
 }
 
 #if defined(DACVOX_CLI_GPU)
-static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_row *row)
+/* One frame of the path for every structure in rows (NULL: not traced), in turn; frame f < 0 is
+ * an untimed warm-up round at the first camera. */
+static int gpu_round(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_path path,
+                     const dacvox_render_options *opt, long long f, bench_row *rows[CLI_STRUCTURES])
 {
-    dacvox_render_options opt;
-    long long f;
+    dacvox_camera cam;
     dacvox_error e;
-    dacvox_render_options_defaults(&opt);
-    opt.shadows = row->shadows;
-    for (f = -a->warmup; f < a->frames; f++) {
-        dacvox_camera cam;
+    int w;
+    dacvox_status r = path_camera(path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width, a->height, &cam, &e);
+    if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
+    for (w = 0; w < CLI_STRUCTURES; w++) {
+        bench_row *row = rows[w];
         dacvox_render_stats st;
         cli_gpu_times tm;
-        dacvox_status r = path_camera(row->path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width,
-                                      a->height, &cam, &e);
-        if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
-        r = cli_gpu_frame(gpu, &cam, &opt, &tm, NULL, &st, &e);
+        if (!row) continue;
+        r = cli_gpu_select(gpu, (cli_structure)w, &e);
+        if (r == DACVOX_OK) r = cli_gpu_frame(gpu, &cam, opt, &tm, NULL, &st, &e);
         if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: GPU frame", r, &e);
         if (f < 0) continue;
-        /* The timer query when the driver's timer sees the work (llvmpipe's reports nanoseconds for
-         * a dispatch it runs later), else the wall clock; decided on the first timed frame. */
+        /* The timer query when the driver's timer sees the work (llvmpipe's reports nanoseconds
+         * for a dispatch it runs later), else the wall clock; decided on the first timed frame. */
         if (f == 0) row->gpu_timer = tm.timer >= 1e-6 && tm.timer >= 0.02 * tm.wall;
         row->seconds += row->gpu_timer ? tm.timer : tm.wall;
         row->gpu_wall += tm.wall;
@@ -422,6 +433,26 @@ static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gp
         row->primary += st.primary_rays;
         row->hits += st.hits;
     }
+    return 0;
+}
+
+/* One path and variant of one scene on the GPU, every structure uploaded taking turns frame by
+ * frame, after at least a->warmup untimed rounds lasting at least a->warm_seconds. The card's
+ * clocks drop while the CPU loads a scene and climb again under load (an H100's frame times
+ * moved by up to 2.5x between runs: docs/PERFORMANCE.md); taking turns puts each change on
+ * every structure alike, so the ratios hold where the absolute figures move. */
+static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_path path,
+                   int shadows, bench_row *rows[CLI_STRUCTURES])
+{
+    dacvox_render_options opt;
+    long long f, warm;
+    double start = cli_now();
+    dacvox_render_options_defaults(&opt);
+    opt.shadows = shadows;
+    for (warm = 0; warm < a->warmup || cli_now() - start < a->warm_seconds; warm++)
+        if (gpu_round(ctx, a, s, gpu, path, &opt, -1, rows)) return 1;
+    for (f = 0; f < a->frames; f++)
+        if (gpu_round(ctx, a, s, gpu, path, &opt, f, rows)) return 1;
     return 0;
 }
 #endif
@@ -439,9 +470,20 @@ static bench_row *push_row(bench_row **rows, size_t *n, size_t *cap)
     return &(*rows)[(*n)++];
 }
 
-/* Every device, path and variant for one structure of one scene. */
-static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_structure which,
-                           void *gpu, uint8_t *rgba, bench_row **rows, size_t *n, size_t *cap)
+/* A GPU row's index per structure, path and variant; NO_ROW where none is traced. */
+#define NO_ROW ((size_t)-1)
+typedef size_t gpu_row_index[CLI_STRUCTURES][PATH_COUNT][2];
+
+static void print_progress(cli_ctx *ctx, const bench_row *r)
+{
+    fprintf(ctx->err, "bench: %s %s %s %s %s: %.1f Mrays/s\n", r->scene, cli_structure_name(r->which), r->device,
+            path_names[r->path], r->shadows ? "shadow" : "primary", row_mrays(r));
+}
+
+/* Every CPU thread count, path and variant for one structure of one scene, run now; with gpu,
+ * its GPU rows too, only added to gpu_rows here (bench_gpu runs them, structures in turn). */
+static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_structure which, int gpu,
+                           uint8_t *rgba, bench_row **rows, size_t *n, size_t *cap, gpu_row_index gpu_rows)
 {
     dacvox_tracer tr;
     int t, p, v;
@@ -457,7 +499,6 @@ static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s
         for (p = 0; p < PATH_COUNT; p++)
             for (v = 0; v < 2; v++) {
                 bench_row *r;
-                int rc;
                 if (!a->paths[p] || !a->variants[v]) continue;
                 r = push_row(rows, n, cap);
                 if (!r) return cli_fail(ctx, "bench: out of memory");
@@ -469,18 +510,39 @@ static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s
                 r->width = a->width;
                 r->height = a->height;
                 r->frames = a->frames;
-#if defined(DACVOX_CLI_GPU)
-                if (t == a->thread_counts) rc = run_gpu(ctx, a, s, (cli_gpu *)gpu, r);
-                else
-#endif
-                    rc = run_cpu(ctx, a, s, &tr, a->threads[t], r, rgba);
-                if (rc) return 1;
-                fprintf(ctx->err, "bench: %s %s %s %s %s: %.1f Mrays/s\n", s->name, cli_structure_name(which), device,
-                        path_names[p], v ? "shadow" : "primary", row_mrays(r));
+                if (t == a->thread_counts) {
+                    gpu_rows[which][p][v] = *n - 1;
+                    continue;
+                }
+                if (run_cpu(ctx, a, s, &tr, a->threads[t], r, rgba)) return 1;
+                print_progress(ctx, r);
             }
     }
     return 0;
 }
+
+#if defined(DACVOX_CLI_GPU)
+/* The GPU rows of one scene (every structure uploaded), path by path. */
+static int bench_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_row *rows,
+                     gpu_row_index gpu_rows)
+{
+    int p, v, w;
+    for (p = 0; p < PATH_COUNT; p++)
+        for (v = 0; v < 2; v++) {
+            bench_row *turn[CLI_STRUCTURES];
+            int any = 0;
+            for (w = 0; w < CLI_STRUCTURES; w++) {
+                turn[w] = gpu_rows[w][p][v] == NO_ROW ? NULL : &rows[gpu_rows[w][p][v]];
+                any |= turn[w] != NULL;
+            }
+            if (!any) continue;
+            if (run_gpu(ctx, a, s, gpu, (bench_path)p, v, turn)) return 1;
+            for (w = 0; w < CLI_STRUCTURES; w++)
+                if (turn[w]) print_progress(ctx, turn[w]);
+        }
+    return 0;
+}
+#endif
 
 int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
 {
@@ -509,10 +571,14 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
 #endif
     for (i = 0; i < a.scene_count; i++) {
         cli_scene s;
-        int w, failed = 0;
+        gpu_row_index gpu_rows;
+        int w, p, v, failed = 0;
         if (cli_scene_load(ctx, a.scenes[i], &a.req, &s)) goto done;
+        for (w = 0; w < CLI_STRUCTURES; w++)
+            for (p = 0; p < PATH_COUNT; p++)
+                for (v = 0; v < 2; v++) gpu_rows[w][p][v] = NO_ROW;
         for (w = 0; w < (a.baseline ? CLI_STRUCTURES : 1) && !failed; w++) {
-            void *g = NULL;
+            int on_gpu = 0;
             if (w == CLI_THESIS && !s.have_thesis) continue; /* too large: the load printed a note */
 #if defined(DACVOX_CLI_GPU)
             if (gpu) {
@@ -523,11 +589,14 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
                     failed = 1;
                     break;
                 }
-                g = gpu;
+                on_gpu = 1;
             }
 #endif
-            failed = bench_structure(ctx, &a, &s, (cli_structure)w, g, rgba, &rows, &n, &cap);
+            failed = bench_structure(ctx, &a, &s, (cli_structure)w, on_gpu, rgba, &rows, &n, &cap, gpu_rows);
         }
+#if defined(DACVOX_CLI_GPU)
+        if (!failed && gpu) failed = bench_gpu(ctx, &a, &s, gpu, rows, gpu_rows);
+#endif
         cli_scene_free(&s);
         if (failed) goto done;
     }

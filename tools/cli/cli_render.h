@@ -88,8 +88,11 @@ typedef struct cli_gpu cli_gpu;
 dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, dacvox_error *err);
 /* The GL renderer and version strings, for reports. */
 const char *cli_gpu_renderer(const cli_gpu *gpu);
-/* Uploads the scene's blob (CLI_OURS), its SVDAG32 or its thesis DAC and selects the matching shader. */
+/* Uploads the scene's blob (CLI_OURS), its SVDAG32 or its thesis DAC and selects it (with its
+ * shader). Each structure has its own buffers: uploading one keeps the others on the card. */
 dacvox_status cli_gpu_upload(cli_gpu *gpu, const cli_scene *s, cli_structure which, dacvox_error *err);
+/* Makes an uploaded structure the one frames trace (INVALID_ARGUMENT if it was not uploaded). */
+dacvox_status cli_gpu_select(cli_gpu *gpu, cli_structure which, dacvox_error *err);
 /* Seconds a frame took: the GL_TIME_ELAPSED query around the dispatch (0 where the driver's
  * timer does not see the work, as llvmpipe's), and the wall clock from the dispatch call until
  * its output can be read (launch and synchronisation included). */

@@ -129,8 +129,10 @@ static const char *const SHADER_MAIN =
 struct cli_gpu {
     dacvox_gpu *gpu;
     dacvox_gpu_program *program[CLI_STRUCTURES]; /* per cli_structure, compiled on first use */
-    dacvox_gpu_buffer *scene, *image, *palette;
-    cli_structure which;
+    /* per cli_structure: its words and palette, kept while others are uploaded (bench alternates) */
+    dacvox_gpu_buffer *scene[CLI_STRUCTURES], *palette[CLI_STRUCTURES];
+    dacvox_gpu_buffer *image;
+    cli_structure which; /* the structure frames trace */
     char defines[CLI_GPU_DEFINES_SIZE]; /* our blob's switches (cli_gpu_add_define) */
     uint32_t *pixels;               /* readback, width * height words */
     size_t pixel_words;
@@ -216,13 +218,21 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
     }
     for (i = 0; i < 256; i++)
         pal[i] = (uint32_t)tr.palette[i].r | (uint32_t)tr.palette[i].g << 8 | (uint32_t)tr.palette[i].b << 16;
-    dacvox_gpu_buffer_destroy(g->scene);
-    dacvox_gpu_buffer_destroy(g->palette);
-    g->scene = g->palette = NULL;
-    st = dacvox_gpu_buffer_create(g->gpu, words, n * 4, &g->scene, err);
-    if (st == DACVOX_OK) st = dacvox_gpu_buffer_create(g->gpu, pal, sizeof pal, &g->palette, err);
+    dacvox_gpu_buffer_destroy(g->scene[which]);
+    dacvox_gpu_buffer_destroy(g->palette[which]);
+    g->scene[which] = g->palette[which] = NULL;
     g->which = which;
+    st = dacvox_gpu_buffer_create(g->gpu, words, n * 4, &g->scene[which], err);
+    if (st == DACVOX_OK) st = dacvox_gpu_buffer_create(g->gpu, pal, sizeof pal, &g->palette[which], err);
     return st;
+}
+
+dacvox_status cli_gpu_select(cli_gpu *g, cli_structure which, dacvox_error *err)
+{
+    if ((unsigned)which >= CLI_STRUCTURES || !g->scene[which] || !g->palette[which])
+        return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "that structure was not uploaded");
+    g->which = which;
+    return DACVOX_OK;
 }
 
 static dacvox_status set_uniforms(cli_gpu *g, const dacvox_ray_frame *f, const dacvox_render_options *opt,
@@ -265,7 +275,8 @@ dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_r
     size_t words, i;
     dacvox_status st = dacvox_camera_frame(cam, &f, err);
     if (st != DACVOX_OK) return st;
-    if (!g->scene) return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no scene uploaded");
+    if (!g->scene[g->which] || !g->palette[g->which])
+        return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no scene uploaded");
     if (!opt) {
         dacvox_render_options_defaults(&defaults);
         opt = &defaults;
@@ -287,9 +298,9 @@ dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_r
     }
     st = set_uniforms(g, &f, opt, err);
     if (st != DACVOX_OK) return st;
-    bind[0] = g->scene;
+    bind[0] = g->scene[g->which];
     bind[1] = g->image;
-    bind[2] = g->palette;
+    bind[2] = g->palette[g->which];
     if (times) t0 = cli_now();
     st = dacvox_gpu_dispatch(g->program[g->which], bind, 3, (f.width + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP,
                              (f.height + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP, 1, times ? &times->timer : NULL, err);
@@ -327,10 +338,12 @@ void cli_gpu_close(cli_gpu *g)
 {
     int k;
     if (!g) return;
-    dacvox_gpu_buffer_destroy(g->scene);
     dacvox_gpu_buffer_destroy(g->image);
-    dacvox_gpu_buffer_destroy(g->palette);
-    for (k = 0; k < CLI_STRUCTURES; k++) dacvox_gpu_program_destroy(g->program[k]);
+    for (k = 0; k < CLI_STRUCTURES; k++) {
+        dacvox_gpu_buffer_destroy(g->scene[k]);
+        dacvox_gpu_buffer_destroy(g->palette[k]);
+        dacvox_gpu_program_destroy(g->program[k]);
+    }
     dacvox_gpu_destroy(g->gpu);
     free(g->pixels);
     free(g);
