@@ -405,15 +405,19 @@ static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const 
 }
 
 #if defined(DACVOX_CLI_GPU)
-/* One frame of the path for every structure in rows (NULL: not traced), in turn; frame f < 0 is
- * an untimed warm-up round at the first camera. */
+typedef enum gpu_pass { GPU_WARM, GPU_TIME, GPU_COUNT } gpu_pass;
+
+/* Frame f of the path for every structure in rows (NULL: not traced), in turn. GPU_WARM: untimed
+ * (frame 0's camera); GPU_TIME: timed, nothing read back but one word; GPU_COUNT: untimed, the
+ * image read back to count the rays and hits. */
 static int gpu_round(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_path path,
-                     const dacvox_render_options *opt, long long f, bench_row *rows[CLI_STRUCTURES])
+                     const dacvox_render_options *opt, gpu_pass pass, long long f, bench_row *rows[CLI_STRUCTURES])
 {
     dacvox_camera cam;
     dacvox_error e;
     int w;
-    dacvox_status r = path_camera(path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width, a->height, &cam, &e);
+    dacvox_status r = path_camera(path, pass == GPU_WARM ? 0 : f, a->frames, a->seed, a->distance, s, a->width,
+                                  a->height, &cam, &e);
     if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
     for (w = 0; w < CLI_STRUCTURES; w++) {
         bench_row *row = rows[w];
@@ -421,26 +425,32 @@ static int gpu_round(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_
         cli_gpu_times tm;
         if (!row) continue;
         r = cli_gpu_select(gpu, (cli_structure)w, &e);
-        if (r == DACVOX_OK) r = cli_gpu_frame(gpu, &cam, opt, &tm, NULL, &st, &e);
+        if (r == DACVOX_OK)
+            r = cli_gpu_frame(gpu, &cam, opt, pass == GPU_COUNT ? NULL : &tm, NULL, pass == GPU_COUNT ? &st : NULL, &e);
         if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: GPU frame", r, &e);
-        if (f < 0) continue;
-        /* The timer query when the driver's timer sees the work (llvmpipe's reports nanoseconds
-         * for a dispatch it runs later), else the wall clock; decided on the first timed frame. */
-        if (f == 0) row->gpu_timer = tm.timer >= 1e-6 && tm.timer >= 0.02 * tm.wall;
-        row->seconds += row->gpu_timer ? tm.timer : tm.wall;
-        row->gpu_wall += tm.wall;
-        row->rays += st.primary_rays + st.shadow_rays;
-        row->primary += st.primary_rays;
-        row->hits += st.hits;
+        if (pass == GPU_TIME) {
+            /* The timer query when the driver's timer sees the work (llvmpipe's reports
+             * nanoseconds for a dispatch it runs later), else the wall clock; decided on the
+             * first timed frame. */
+            if (f == 0) row->gpu_timer = tm.timer >= 1e-6 && tm.timer >= 0.02 * tm.wall;
+            row->seconds += row->gpu_timer ? tm.timer : tm.wall;
+            row->gpu_wall += tm.wall;
+        } else if (pass == GPU_COUNT) {
+            row->rays += st.primary_rays + st.shadow_rays;
+            row->primary += st.primary_rays;
+            row->hits += st.hits;
+        }
     }
     return 0;
 }
 
 /* One path and variant of one scene on the GPU, every structure uploaded taking turns frame by
- * frame, after at least a->warmup untimed rounds lasting at least a->warm_seconds. The card's
- * clocks drop while the CPU loads a scene and climb again under load (an H100's frame times
- * moved by up to 2.5x between runs: docs/PERFORMANCE.md); taking turns puts each change on
- * every structure alike, so the ratios hold where the absolute figures move. */
+ * frame: untimed rounds (at least a->warmup, lasting at least a->warm_seconds), the timed
+ * rounds, then the same frames again untimed to count rays and hits. The card's clocks follow
+ * its load: they drop while the CPU loads a scene or reads an image back and climb under work
+ * (frame times of one binary moved by up to 2.5x between runs on an H100 while every frame was
+ * read back: docs/PERFORMANCE.md). So the timed frames run back to back, and taking turns puts
+ * any change left on every structure alike. */
 static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_path path,
                    int shadows, bench_row *rows[CLI_STRUCTURES])
 {
@@ -450,9 +460,11 @@ static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gp
     dacvox_render_options_defaults(&opt);
     opt.shadows = shadows;
     for (warm = 0; warm < a->warmup || cli_now() - start < a->warm_seconds; warm++)
-        if (gpu_round(ctx, a, s, gpu, path, &opt, -1, rows)) return 1;
+        if (gpu_round(ctx, a, s, gpu, path, &opt, GPU_WARM, 0, rows)) return 1;
     for (f = 0; f < a->frames; f++)
-        if (gpu_round(ctx, a, s, gpu, path, &opt, f, rows)) return 1;
+        if (gpu_round(ctx, a, s, gpu, path, &opt, GPU_TIME, f, rows)) return 1;
+    for (f = 0; f < a->frames; f++)
+        if (gpu_round(ctx, a, s, gpu, path, &opt, GPU_COUNT, f, rows)) return 1;
     return 0;
 }
 #endif
