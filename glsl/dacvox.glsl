@@ -61,6 +61,7 @@
 #define DVT_F(x) ((float)(x))
 #define DVT_POPCOUNT(x) dvt_popcount(x)
 #define DVT_POPCOUNT8(x) dvt_popcount8(x)
+#define DVT_FIND_LSB(x) dvt_find_lsb(x)
 #define DVT_FLOOR(x) floorf(x)
 #define DVT_ABS(x) fabsf(x)
 #define DVT_INF ((float)INFINITY)
@@ -85,6 +86,7 @@
 #define DVT_AS_INT(x) int(x)
 #define DVT_POPCOUNT(x) uint(bitCount(x))
 #define DVT_POPCOUNT8(x) uint(bitCount(x))
+#define DVT_FIND_LSB(x) uint(findLSB(x))
 #define DVT_FLOOR(x) floor(x)
 #define DVT_ABS(x) abs(x)
 #define DVT_INF uintBitsToFloat(0x7F800000u)
@@ -108,6 +110,15 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #endif
 #define DVT_READ(w) dacvox_read_u32(w)
 #define DVT_READ_HDR(w) dacvox_read_u32(w)
+#endif
+
+/* Where the step loop keeps the current inner node. The SVDAG32 and thesis readers: in
+ * registers, taken back from the stack on a pop; our blob's: read from the stack at every step.
+ * Each is the faster one for its reader on an H100 (registers: SVDAG32 1.55x-1.65x and thesis
+ * 1.05x faster; our blob's three-word node 1.07x slower, docs/PERFORMANCE.md). The steps, the
+ * reads of the scene and the answers are the same either way. */
+#if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS)
+#define DVT_NODE_IN_REGISTERS
 #endif
 
 /* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1): the per-ray stack depth. */
@@ -1021,7 +1032,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
         u.y = (ay.neg != 0u ? ~p.y : p.y) & lm;
         u.z = (az.neg != 0u ? ~p.z : p.z) & lm;
         if (dp < s.inner) {
+#ifdef DVT_NODE_IN_REGISTERS
+            occupied = (n.mask >> co) & 1u;
+#else
             occupied = (stack_mask[dp] >> co) & 1u;
+#endif
         } else if (h == 0u) {
             occupied = dvt_leaf_cell_bit(s.leaf_log2, f, u);
         } else {
@@ -1046,9 +1061,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             }
             if (dp < s.inner) {
                 dvt_uint v;
+#ifndef DVT_NODE_IN_REGISTERS
                 n.mask = stack_mask[dp];
                 n.a = stack_a[dp];
-#ifndef DACVOX_SVDAG32
                 n.b = stack_b[dp];
 #endif
                 if (lv.k != dp) lv = dvt_level_get(DVT_BUF_ARG dp); /* a straight descent keeps it */
@@ -1094,15 +1109,26 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             kt = xt;
             ka = xa;
             kp = pa + size;
-            /* up while that plane is also the parent's far plane */
-            while (((pa >> h) & 1u) != 0u) {
-                h = h + 1u;
+            /* up while that plane is also the parent's far plane: to the lowest clear bit of
+             * the coordinate at or above h (pa < 2^L, so one exists) */
+            if (((pa >> h) & 1u) != 0u) {
+                h = h + DVT_FIND_LSB(~(pa >> h));
                 if (h >= s.levels) return r;
+#ifdef DVT_NODE_IN_REGISTERS
+                dp = s.levels - 1u - h; /* the node there comes back from the stack */
+                if (dp < s.inner) {
+                    n.mask = stack_mask[dp];
+                    n.a = stack_a[dp];
+#ifndef DACVOX_SVDAG32
+                    n.b = stack_b[dp];
+#endif
+                }
+#endif
+                size = 1u << h;
+                p.x = p.x & ~(size - 1u);
+                p.y = p.y & ~(size - 1u);
+                p.z = p.z & ~(size - 1u);
             }
-            size = 1u << h;
-            p.x = p.x & ~(size - 1u);
-            p.y = p.y & ~(size - 1u);
-            p.z = p.z & ~(size - 1u);
             if (xa == 0) p.x = p.x + size;
             else if (xa == 1) p.y = p.y + size;
             else p.z = p.z + size;

@@ -48,6 +48,18 @@ static inline uint32_t dvt_popcount8(uint32_t v)
     return (((v * 0x08040201u) >> 3) & 0x11111111u) * 0x11111111u >> 28;
 }
 
+/* Index of the lowest set bit of v != 0 (GLSL findLSB). */
+static inline uint32_t dvt_find_lsb(uint32_t v)
+{
+#if defined(__GNUC__)
+    return (uint32_t)__builtin_ctz(v);
+#else
+    uint32_t i = 0;
+    while (!(v >> i & 1u)) i++;
+    return i;
+#endif
+}
+
 /* The shared functions are small and called from one loop: inlined, the compiler keeps the
  * per-level and per-node structs in registers. */
 #if defined(__GNUC__)
