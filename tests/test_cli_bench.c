@@ -1,7 +1,8 @@
 /* CLI bench on a small generated scene, CPU only: the CSV keeps its columns (new ones appended),
  * has a row per structure (ours, SVDAG32, the thesis DAC) with the same hits (same cells, same
  * cameras), and ours' rows carry both ratios, equal to the quotients of the Mrays/s columns; the
- * JSON has the same rows; --no-baseline leaves ours alone. */
+ * JSON has the same rows; --no-baseline leaves ours alone; --warmup-seconds out of range is
+ * refused. */
 #include "harness.h"
 
 #include "cli_capture.h"
@@ -104,9 +105,34 @@ static void bench(int baseline)
     free(err);
 }
 
+/* --warmup-seconds takes 0..60; out of range or not a number is a usage error naming it. */
+static void warmup_seconds(void)
+{
+    static const char *const bad[] = {"-1", "61", "nan", "x", NULL};
+    const char *args[] = {"bench", "gen:menger:2", "--size", "8x8", "--frames", "1", "--paths", "orbit", "--rays",
+                          "primary", "--cpu", "1", "--warmup-seconds", NULL, NULL};
+    int i;
+    for (i = 0; bad[i]; i++) {
+        char *out = NULL, *err = NULL;
+        args[13] = bad[i];
+        CHECK_MSG(run(&out, &err, args) == 1 && strstr(err, "--warmup-seconds") != NULL, "--warmup-seconds %s: %s",
+                  bad[i], err);
+        free(out);
+        free(err);
+    }
+    {
+        char *out = NULL, *err = NULL;
+        args[13] = "0"; /* the CPU ignores it; accepted */
+        CHECK_MSG(run(&out, &err, args) == 0, "--warmup-seconds 0: %s", err);
+        free(out);
+        free(err);
+    }
+}
+
 int main(void)
 {
     bench(1);
     bench(0);
+    warmup_seconds();
     return tu_finish("test_cli_bench");
 }
