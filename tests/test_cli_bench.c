@@ -1,8 +1,8 @@
 /* CLI bench on a small generated scene, CPU only: the CSV keeps its columns (new ones appended),
  * has a row per structure (ours, SVDAG32, the thesis DAC) with the same hits (same cells, same
  * cameras), and ours' rows carry both ratios, equal to the quotients of the Mrays/s columns; the
- * JSON has the same rows; --no-baseline leaves ours alone; --warmup-seconds out of range is
- * refused. */
+ * JSON has the same rows; --no-baseline leaves ours alone; --warmup-seconds out of range and
+ * --variant without --gpu are refused. */
 #include "harness.h"
 
 #include "cli_capture.h"
@@ -12,22 +12,22 @@
 
 #define CSV_HEADER                                                                                                  \
     "scene,structure,device,path,rays,width,height,frames,traced_rays,primary_rays,hits,seconds,ms_per_frame,"      \
-    "mrays_per_s,hit_percent,ratio_ours_svdag32,clock,gpu_wall_ms_per_frame,ratio_ours_thesis\n"
+    "mrays_per_s,hit_percent,ratio_ours_svdag32,clock,gpu_wall_ms_per_frame,ratio_ours_thesis,ratio_ours_variant\n"
 
 typedef struct row {
     char structure[64];
     unsigned long long hits;
-    double mrays, ratio_sv, ratio_th;
+    double mrays, ratio_sv, ratio_th, ratio_var;
 } row;
 
-/* Fields 2 (structure), 11 (hits), 14 (Mrays/s), 16 and 19 (ratios) of one CSV line. */
+/* Fields 2 (structure), 11 (hits), 14 (Mrays/s), 16, 19 and 20 (ratios) of one CSV line. */
 static int parse_row(const char *line, row *r)
 {
-    char field[20][64];
+    char field[21][64];
     int n = 0, k = 0;
     const char *p;
     memset(field, 0, sizeof field);
-    for (p = line; *p && *p != '\n' && n < 20; p++) {
+    for (p = line; *p && *p != '\n' && n < 21; p++) {
         if (*p == ',') {
             field[n++][k] = '\0';
             k = 0;
@@ -35,12 +35,13 @@ static int parse_row(const char *line, row *r)
             field[n][k++] = *p;
         }
     }
-    if (n != 18) return 0;
+    if (n != 19) return 0;
     snprintf(r->structure, sizeof r->structure, "%s", field[1]);
     r->hits = strtoull(field[10], NULL, 10);
     r->mrays = strtod(field[13], NULL);
     r->ratio_sv = strtod(field[15], NULL);
     r->ratio_th = strtod(field[18], NULL);
+    r->ratio_var = strtod(field[19], NULL);
     return 1;
 }
 
@@ -85,6 +86,7 @@ static void bench(int baseline)
         CHECK(fabs(rows[ours].ratio_sv - rows[ours].mrays / rows[sv].mrays) <= 0.01 * rows[ours].ratio_sv + 1e-3);
         CHECK(fabs(rows[ours].ratio_th - rows[ours].mrays / rows[th].mrays) <= 0.01 * rows[ours].ratio_th + 1e-3);
         CHECK(rows[sv].ratio_sv == 0.0 && rows[sv].ratio_th == 0.0 && rows[th].ratio_th == 0.0);
+        CHECK(rows[ours].ratio_var == 0.0); /* no --variant */
         CHECK(strstr(out, "ours/th") != NULL);
     } else if (ours >= 0) {
         CHECK(rows[ours].ratio_sv == 0.0 && rows[ours].ratio_th == 0.0);
@@ -105,7 +107,8 @@ static void bench(int baseline)
     free(err);
 }
 
-/* --warmup-seconds takes 0..60; out of range or not a number is a usage error naming it. */
+/* --warmup-seconds takes 0..60; out of range or not a number is a usage error naming it;
+ * --variant needs --gpu. */
 static void warmup_seconds(void)
 {
     static const char *const bad[] = {"-1", "61", "nan", "x", NULL};
@@ -119,6 +122,15 @@ static void warmup_seconds(void)
                   bad[i], err);
         free(out);
         free(err);
+    }
+    {
+        char *out = NULL, *err = NULL;
+        args[12] = "--variant"; /* a GPU shader: refused without --gpu */
+        args[13] = "DACVOX_BOUNDS_CHECK";
+        CHECK_MSG(run(&out, &err, args) == 1 && strstr(err, "--variant needs --gpu") != NULL, "%s", err);
+        free(out);
+        free(err);
+        args[12] = "--warmup-seconds";
     }
     {
         char *out = NULL, *err = NULL;

@@ -3,7 +3,8 @@
  * difference per channel below 0.5 of 255) and so must the ray counts. Then --define: the
  * switch lines it builds, our blob's shader with checked mode and shared levels (same images),
  * a step cap of 1 (every ray misses: the switches reach the shader) and a switch that breaks
- * the compile (an error, not a crash). Skips (77) when no GL 4.3 context can be made (or the
+ * the compile (an error, not a crash). Then the structures' buffers kept side by side
+ * (cli_gpu_select), and bench --gpu taking turns between them, with --define and --variant. Skips (77) when no GL 4.3 context can be made (or the
  * CLI was built without tools/gpu), after the define checks. */
 #include "harness.h"
 
@@ -301,6 +302,61 @@ static void check_bench_turns(void)
     fclose(out);
     fclose(err);
 }
+
+/* Value of the number after the first `key` at or after p (0 when absent); *p moves past it. */
+static double json_number(const char **p, const char *key)
+{
+    const char *q = strstr(*p, key);
+    if (!q) return 0.0;
+    *p = q + strlen(key);
+    return strtod(*p, NULL);
+}
+
+/* bench --gpu --variant: a fourth row per path, our blob in a shader with the variant's switches
+ * only (a 1-step cap: every ray misses there, while ours, with --define's generous cap, hits),
+ * traced in turns; ours' row carries ours / variant; the JSON records both switch sets. */
+static void check_bench_variant(void)
+{
+    char json[512], *text;
+    const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "2", "--warmup", "1",
+                          "--warmup-seconds", "0", "--paths", "orbit", "--rays", "primary", "--cpu", "none",
+                          "--no-baseline", "--define", "DACVOX_MAX_STEPS=100000u", "--variant", "DACVOX_BOUNDS_CHECK",
+                          "--variant", "DACVOX_MAX_STEPS=1u", "--json", NULL, "--gpu"};
+    FILE *out = tmpfile(), *err = tmpfile();
+    size_t size = 0;
+    snprintf(json, sizeof json, "%s", tu_tmp_path("bench_variant.json"));
+    args[25] = json;
+    CHECK(out && err);
+    if (!out || !err) return;
+    CHECK(dacvox_cli_run(27, (char **)args, out, err) == 0);
+    text = (char *)tu_read_file(json, &size);
+    CHECK(text != NULL);
+    if (text) {
+        const char *p;
+        double ours_hits, ours_mrays, ours_ratio, var_hits, var_mrays;
+        text[size] = '\0';
+        CHECK(strstr(text, "\"gpu_defines\": [\"DACVOX_MAX_STEPS 100000u\"]") != NULL);
+        CHECK(strstr(text, "\"gpu_variant\": [\"DACVOX_BOUNDS_CHECK 1\", \"DACVOX_MAX_STEPS 1u\"]") != NULL);
+        CHECK_MSG(count(text, "\"structure\": \"ours\"") == 1 && count(text, "\"structure\": \"variant\"") == 1,
+                  "%.300s", text);
+        p = strstr(text, "\"structure\": \"ours\"");
+        if (!p) p = text;
+        ours_hits = json_number(&p, "\"hits\": ");
+        ours_mrays = json_number(&p, "\"mrays_per_s\": ");
+        ours_ratio = json_number(&p, "\"ratio_ours_variant\": ");
+        p = strstr(text, "\"structure\": \"variant\"");
+        if (!p) p = text;
+        var_hits = json_number(&p, "\"hits\": ");
+        var_mrays = json_number(&p, "\"mrays_per_s\": ");
+        printf("bench --variant: ours %g hits, %g Mrays/s; variant (1-step cap) %g hits, %g Mrays/s; ours/var %g\n",
+               ours_hits, ours_mrays, var_hits, var_mrays, ours_ratio);
+        CHECK(ours_hits > 0 && var_hits == 0);
+        CHECK(var_mrays > 0 && fabs(ours_ratio - ours_mrays / var_mrays) <= 0.01 * ours_ratio + 1e-3);
+        free(text);
+    }
+    fclose(out);
+    fclose(err);
+}
 #endif
 
 int main(void)
@@ -329,6 +385,7 @@ int main(void)
     check_defines();
     check_bench_defines();
     check_bench_turns();
+    check_bench_variant();
     return tu_finish("test_cli_render_gpu");
 #else
     return tu_skip("test_cli_render_gpu", "the CLI was built without tools/gpu");

@@ -34,8 +34,10 @@ static const cli_command commands[] = {
      "bench SCENE... [--size WxH] [--frames N] [--warmup N] [--warmup-seconds S] [--paths orbit,approach,random]\n"
      "                  [--rays primary,shadow] [--cpu 1,2|none] [--gpu] [--no-baseline] [--seed S]\n"
      "                  [--distance X] [--geometry-only] [--csv FILE] [--json FILE] [--define NAME[=VALUE]]...\n"
+     "                  [--variant NAME[=VALUE]]...\n"
      "                  Mrays/s, ours vs SVDAG32 vs the thesis DAC; --define: a glsl/dacvox.glsl switch\n"
-     "                  for our blob's GPU shader (e.g. DACVOX_BOUNDS_CHECK, DACVOX_MAX_STEPS=4096)"},
+     "                  for our blob's GPU shader (e.g. DACVOX_BOUNDS_CHECK, DACVOX_MAX_STEPS=4096);\n"
+     "                  --variant: also trace our blob in a shader with these switches, in turns (ours/var)"},
 };
 
 static void print_usage(FILE *f)

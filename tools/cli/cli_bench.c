@@ -37,6 +37,7 @@ typedef struct bench_args {
     int thread_counts;
     int gpu, baseline;
     char defines[CLI_GPU_DEFINES_SIZE]; /* --define: switches of our blob's GPU shader */
+    char variant[CLI_GPU_DEFINES_SIZE]; /* --variant: those of CLI_VARIANT's (empty: none traced) */
     unsigned long long seed;
     double distance;        /* scale of every path's camera distance (BENCH_DISTANCE by default) */
     const char *csv, *json;
@@ -59,6 +60,7 @@ typedef struct bench_row {
     int gpu_timer;          /* GPU rows: 1 when seconds come from the timer query */
     double ratio;           /* Mrays/s over SVDAG32's on the same scene, device, path and variant; 0 if none */
     double ratio_thesis;    /* the same over the thesis DAC's */
+    double ratio_variant;   /* the same over the --variant shader's */
 } bench_row;
 
 /* A small seeded generator of its own, so paths are the same on every platform. */
@@ -203,6 +205,10 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
             if (!cli_gpu_add_define(a->defines, v))
                 return cli_fail(ctx, "bench: --define takes NAME or NAME=VALUE (letters, digits, '_', '.')");
             i++;
+        } else if (!strcmp(s, "--variant")) {
+            if (!cli_gpu_add_define(a->variant, v))
+                return cli_fail(ctx, "bench: --variant takes NAME or NAME=VALUE (letters, digits, '_', '.')");
+            i++;
         } else if (!strcmp(s, "--gpu")) a->gpu = 1;
         else if (!strcmp(s, "--no-baseline")) a->baseline = 0;
         else if (!strcmp(s, "--geometry-only")) a->req.geometry_only = 1;
@@ -214,6 +220,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     }
     if (!a->scene_count) return cli_fail(ctx, "bench: no scene given (FILE.vox, FILE.dacvox or gen:KIND:N)");
     if (a->defines[0] && !a->gpu) return cli_fail(ctx, "bench: --define needs --gpu");
+    if (a->variant[0] && !a->gpu) return cli_fail(ctx, "bench: --variant needs --gpu");
     if (!a->thread_counts && !a->gpu) return cli_fail(ctx, "bench: nothing to run (--cpu none and no --gpu)");
 #if !defined(DACVOX_CLI_GPU)
     if (a->gpu) return cli_fail(ctx, "bench: --gpu: this dacvox was built without GPU support");
@@ -271,23 +278,49 @@ static const char *row_clock(const bench_row *r)
     return strcmp(r->device, "gpu") ? "wall" : r->gpu_timer ? "gltimer" : "glwall";
 }
 
+/* A ratio column's text: "-" where there is none. */
+static void format_ratio(char out[16], double r)
+{
+    if (r > 0) snprintf(out, 16, "%.2f", r);
+    else strcpy(out, "-");
+}
+
 static void print_table(cli_ctx *ctx, const bench_row *rows, size_t n)
 {
     size_t i;
-    fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7s %9s %10s %6s %8s %8s %s\n", "scene", "struct", "device",
-            "path", "rays", "size", "frames", "ms/frame", "Mrays/s", "hit%", "ours/sv", "ours/th", "clock");
+    int variant = 0;
+    for (i = 0; i < n; i++) variant |= rows[i].which == CLI_VARIANT;
+    fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7s %9s %10s %6s %8s %8s %s%s\n", "scene", "struct", "device",
+            "path", "rays", "size", "frames", "ms/frame", "Mrays/s", "hit%", "ours/sv", "ours/th",
+            variant ? "ours/var " : "", "clock");
     for (i = 0; i < n; i++) {
         const bench_row *r = &rows[i];
-        char size[32], ratio[16], ratio_th[16];
+        char size[32], ratio[16], ratio_th[16], ratio_var[16];
         snprintf(size, sizeof size, "%ux%u", r->width, r->height);
-        if (r->ratio > 0) snprintf(ratio, sizeof ratio, "%.2f", r->ratio);
-        else strcpy(ratio, "-");
-        if (r->ratio_thesis > 0) snprintf(ratio_th, sizeof ratio_th, "%.2f", r->ratio_thesis);
-        else strcpy(ratio_th, "-");
-        fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7lld %9.3f %10.1f %6.1f %8s %8s %s\n", r->scene,
+        format_ratio(ratio, r->ratio);
+        format_ratio(ratio_th, r->ratio_thesis);
+        format_ratio(ratio_var, r->ratio_variant);
+        if (variant) strcat(ratio_var, " ");
+        else ratio_var[0] = '\0';
+        fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7lld %9.3f %10.1f %6.1f %8s %8s %s%s\n", r->scene,
                 cli_structure_name(r->which), r->device, path_names[r->path], r->shadows ? "shadow" : "primary", size,
-                r->frames, row_ms(r), row_mrays(r), row_hit(r), ratio, ratio_th, row_clock(r));
+                r->frames, row_ms(r), row_mrays(r), row_hit(r), ratio, ratio_th, ratio_var, row_clock(r));
     }
+}
+
+/* switch lines "#define NAME VALUE" as a JSON array of "NAME VALUE" strings (their characters
+ * need no escape) */
+static void json_defines(text *t, const char *key, const char *d)
+{
+    int first = 1;
+    text_printf(t, "\n \"%s\": [", key);
+    while (*d) {
+        const char *end = strchr(d, '\n');
+        text_printf(t, "%s\"%.*s\"", first ? "" : ", ", (int)(end - d - 8), d + 8);
+        first = 0;
+        d = end + 1;
+    }
+    text_printf(t, "],");
 }
 
 static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *rows, size_t n)
@@ -298,15 +331,15 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
         text t = {NULL, 0, 0, 0};
         text_printf(&t, "scene,structure,device,path,rays,width,height,frames,traced_rays,primary_rays,hits,"
                         "seconds,ms_per_frame,mrays_per_s,hit_percent,ratio_ours_svdag32,clock,"
-                        "gpu_wall_ms_per_frame,ratio_ours_thesis\n");
+                        "gpu_wall_ms_per_frame,ratio_ours_thesis,ratio_ours_variant\n");
         for (i = 0; i < n; i++) {
             const bench_row *r = &rows[i];
-            text_printf(&t, "%s,%s,%s,%s,%s,%u,%u,%lld,%llu,%llu,%llu,%.6f,%.4f,%.3f,%.2f,%.4f,%s,%.4f,%.4f\n", r->scene,
+            text_printf(&t, "%s,%s,%s,%s,%s,%u,%u,%lld,%llu,%llu,%llu,%.6f,%.4f,%.3f,%.2f,%.4f,%s,%.4f,%.4f,%.4f\n", r->scene,
                         cli_structure_name(r->which), r->device, path_names[r->path],
                         r->shadows ? "shadow" : "primary", r->width, r->height, r->frames,
                         (unsigned long long)r->rays, (unsigned long long)r->primary, (unsigned long long)r->hits,
                         r->seconds, row_ms(r), row_mrays(r), row_hit(r), r->ratio, row_clock(r),
-                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0, r->ratio_thesis);
+                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0, r->ratio_thesis, r->ratio_variant);
         }
         if (t.oom || dv_write_file_atomic(a->csv, t.p, t.len, &e) != DACVOX_OK) {
             free(t.p);
@@ -320,31 +353,21 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
                         "\"warmup_seconds\": %g, \"seed\": %llu, \"distance\": %g,",
                     dacvox_version_string(), a->width, a->height, a->frames, a->warmup, a->warm_seconds, a->seed,
                     a->distance);
-        {
-            /* --define lines as "NAME VALUE" strings (their characters need no JSON escape) */
-            const char *d = a->defines;
-            int first = 1;
-            text_printf(&t, "\n \"gpu_defines\": [");
-            while (*d) {
-                const char *end = strchr(d, '\n');
-                text_printf(&t, "%s\"%.*s\"", first ? "" : ", ", (int)(end - d - 8), d + 8);
-                first = 0;
-                d = end + 1;
-            }
-            text_printf(&t, "],\n \"rows\": [");
-        }
+        json_defines(&t, "gpu_defines", a->defines);
+        json_defines(&t, "gpu_variant", a->variant);
+        text_printf(&t, "\n \"rows\": [");
         for (i = 0; i < n; i++) {
             const bench_row *r = &rows[i];
             text_printf(&t, "%s\n  {\"scene\": \"%s\", \"structure\": \"%s\", \"device\": \"%s\", \"path\": \"%s\", "
                             "\"rays\": \"%s\", \"traced_rays\": %llu, \"primary_rays\": %llu, \"hits\": %llu, "
                             "\"seconds\": %.6f, \"ms_per_frame\": %.4f, \"mrays_per_s\": %.3f, \"hit_percent\": %.2f, "
                             "\"ratio_ours_svdag32\": %.4f, \"clock\": \"%s\", \"gpu_wall_ms_per_frame\": %.4f, "
-                            "\"ratio_ours_thesis\": %.4f}",
+                            "\"ratio_ours_thesis\": %.4f, \"ratio_ours_variant\": %.4f}",
                         i ? "," : "", r->scene, cli_structure_name(r->which), r->device, path_names[r->path],
                         r->shadows ? "shadow" : "primary", (unsigned long long)r->rays,
                         (unsigned long long)r->primary, (unsigned long long)r->hits, r->seconds, row_ms(r),
                         row_mrays(r), row_hit(r), r->ratio, row_clock(r),
-                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0, r->ratio_thesis);
+                        r->frames ? r->gpu_wall * 1e3 / (double)r->frames : 0.0, r->ratio_thesis, r->ratio_variant);
         }
         text_printf(&t, "\n]}\n");
         if (t.oom || dv_write_file_atomic(a->json, t.p, t.len, &e) != DACVOX_OK) {
@@ -356,8 +379,8 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
     return 0;
 }
 
-/* Ratios ours / SVDAG32 and ours / thesis DAC between rows of the same scene, device, path and
- * variant. */
+/* Ratios ours / SVDAG32, ours / thesis DAC and ours / --variant between rows of the same scene,
+ * device, path and ray kind. */
 static void fill_ratios(bench_row *rows, size_t n)
 {
     size_t i, j;
@@ -371,7 +394,8 @@ static void fill_ratios(bench_row *rows, size_t n)
                 continue;
             r = row_mrays(&rows[i]) / row_mrays(&rows[j]);
             if (rows[j].which == CLI_SVDAG32) rows[i].ratio = r;
-            else rows[i].ratio_thesis = r;
+            else if (rows[j].which == CLI_THESIS) rows[i].ratio_thesis = r;
+            else rows[i].ratio_variant = r;
         }
     }
 }
@@ -493,14 +517,15 @@ static void print_progress(cli_ctx *ctx, const bench_row *r)
 }
 
 /* Every CPU thread count, path and variant for one structure of one scene, run now; with gpu,
- * its GPU rows too, only added to gpu_rows here (bench_gpu runs them, structures in turn). */
+ * its GPU rows too, only added to gpu_rows here (bench_gpu runs them, structures in turn).
+ * CLI_VARIANT has GPU rows only (on the CPU it is our blob). */
 static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_structure which, int gpu,
                            uint8_t *rgba, bench_row **rows, size_t *n, size_t *cap, gpu_row_index gpu_rows)
 {
     dacvox_tracer tr;
     int t, p, v;
     if (cli_scene_tracer(ctx, s, which, &tr)) return 1;
-    for (t = 0; t <= a->thread_counts; t++) {
+    for (t = which == CLI_VARIANT ? a->thread_counts : 0; t <= a->thread_counts; t++) {
         char device[16];
         if (t == a->thread_counts) {
             if (!gpu) break;
@@ -573,12 +598,15 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
     if (a.gpu) {
         dacvox_error e;
         dacvox_status st = cli_gpu_open(&gpu, a.defines, &e);
+        if (st == DACVOX_OK) st = cli_gpu_set_variant(gpu, a.variant, &e);
         if (st != DACVOX_OK) {
+            cli_gpu_close(gpu);
             free(rgba);
             return cli_fail_status(ctx, "bench: GPU", st, &e);
         }
         fprintf(ctx->err, "bench: GPU: %s\n", cli_gpu_renderer(gpu));
         if (a.defines[0]) fprintf(ctx->err, "bench: our blob's shader with:\n%s", a.defines);
+        if (a.variant[0]) fprintf(ctx->err, "bench: the variant's shader (our blob) with:\n%s", a.variant);
     }
 #endif
     for (i = 0; i < a.scene_count; i++) {
@@ -589,9 +617,11 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
         for (w = 0; w < CLI_STRUCTURES; w++)
             for (p = 0; p < PATH_COUNT; p++)
                 for (v = 0; v < 2; v++) gpu_rows[w][p][v] = NO_ROW;
-        for (w = 0; w < (a.baseline ? CLI_STRUCTURES : 1) && !failed; w++) {
+        for (w = 0; w < CLI_STRUCTURES && !failed; w++) {
             int on_gpu = 0;
+            if ((w == CLI_SVDAG32 || w == CLI_THESIS) && !a.baseline) continue;
             if (w == CLI_THESIS && !s.have_thesis) continue; /* too large: the load printed a note */
+            if (w == CLI_VARIANT && !a.variant[0]) continue;
 #if defined(DACVOX_CLI_GPU)
             if (gpu) {
                 dacvox_error e;

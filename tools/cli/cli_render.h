@@ -45,7 +45,9 @@ int cli_scene_load(cli_ctx *ctx, const char *spec, const cli_scene_request *req,
 void cli_scene_free(cli_scene *s);
 
 /* Which structure a tracer walks. */
-typedef enum cli_structure { CLI_OURS = 0, CLI_SVDAG32 = 1, CLI_THESIS = 2, CLI_STRUCTURES = 3 } cli_structure;
+/* CLI_VARIANT: our blob again, in a GPU shader with other switches (bench --variant; the CPU
+ * traces it as CLI_OURS). */
+typedef enum cli_structure { CLI_OURS = 0, CLI_SVDAG32 = 1, CLI_THESIS = 2, CLI_VARIANT = 3, CLI_STRUCTURES = 4 } cli_structure;
 const char *cli_structure_name(cli_structure which);
 /* "--baseline NAME" of trace and render: svdag32 or thesis; sets *which and asks req for it.
  * 1 on success. */
@@ -86,10 +88,12 @@ typedef struct cli_gpu cli_gpu;
 /* defines (may be NULL): cli_gpu_add_define's lines, put before the include in our blob's
  * shader only (the baselines' shaders are compiled as always). */
 dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, dacvox_error *err);
+/* The switches (cli_gpu_add_define's lines) of the CLI_VARIANT shader; before its upload. */
+dacvox_status cli_gpu_set_variant(cli_gpu *gpu, const char *defines, dacvox_error *err);
 /* The GL renderer and version strings, for reports. */
 const char *cli_gpu_renderer(const cli_gpu *gpu);
-/* Uploads the scene's blob (CLI_OURS), its SVDAG32 or its thesis DAC and selects it (with its
- * shader). Each structure has its own buffers: uploading one keeps the others on the card. */
+/* Uploads the scene's blob (CLI_OURS, CLI_VARIANT), its SVDAG32 or its thesis DAC and selects
+ * it (with its shader). Each structure has its own buffers: uploading one keeps the others on the card. */
 dacvox_status cli_gpu_upload(cli_gpu *gpu, const cli_scene *s, cli_structure which, dacvox_error *err);
 /* Makes an uploaded structure the one frames trace (INVALID_ARGUMENT if it was not uploaded). */
 dacvox_status cli_gpu_select(cli_gpu *gpu, cli_structure which, dacvox_error *err);

@@ -134,6 +134,7 @@ struct cli_gpu {
     dacvox_gpu_buffer *image;
     cli_structure which; /* the structure frames trace */
     char defines[CLI_GPU_DEFINES_SIZE]; /* our blob's switches (cli_gpu_add_define) */
+    char variant[CLI_GPU_DEFINES_SIZE];  /* CLI_VARIANT's switches */
     uint32_t *pixels;               /* readback, width * height words */
     size_t pixel_words;
     char describe[320];
@@ -176,14 +177,25 @@ dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, dacvox_error *err
 
 const char *cli_gpu_renderer(const cli_gpu *gpu) { return gpu->describe; }
 
+dacvox_status cli_gpu_set_variant(cli_gpu *g, const char *defines, dacvox_error *err)
+{
+    if (strlen(defines) >= sizeof g->variant)
+        return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "shader defines too long");
+    strcpy(g->variant, defines);
+    dacvox_gpu_program_destroy(g->program[CLI_VARIANT]); /* compiled again on its next upload */
+    g->program[CLI_VARIANT] = NULL;
+    return DACVOX_OK;
+}
+
 /* Our blob's program gets the caller's switches (e.g. --define DACVOX_SHARED_LEVELS copies the
  * per-level descriptors into shared memory per work group, which ran 1.3x to 2.4x slower on an
  * H200 than reading them from the blob: docs/PERFORMANCE.md). */
 static dacvox_status program_for(cli_gpu *g, cli_structure which, dacvox_error *err)
 {
     const char *defines = which == CLI_SVDAG32 ? "#define DACVOX_SVDAG32 1\n"
-                          : which == CLI_THESIS ? "#define DACVOX_THESIS 1\n"
-                                                : g->defines;
+                          : which == CLI_THESIS  ? "#define DACVOX_THESIS 1\n"
+                          : which == CLI_VARIANT ? g->variant
+                                                 : g->defines;
     const char *sources[4];
     if (g->program[which]) return DACVOX_OK;
     sources[0] = SHADER_HEAD;

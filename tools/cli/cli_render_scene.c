@@ -235,7 +235,7 @@ void cli_scene_free(cli_scene *s)
 
 const char *cli_structure_name(cli_structure which)
 {
-    return which == CLI_SVDAG32 ? "svdag32" : which == CLI_THESIS ? "thesis" : "ours";
+    return which == CLI_SVDAG32 ? "svdag32" : which == CLI_THESIS ? "thesis" : which == CLI_VARIANT ? "variant" : "ours";
 }
 
 int cli_parse_baseline(const char *name, cli_structure *which, cli_scene_request *req)
@@ -274,7 +274,7 @@ static void thesis_any_hits(const void *scene, const dacvox_ray *rays, size_t co
 
 int cli_scene_tracer(cli_ctx *ctx, const cli_scene *s, cli_structure which, dacvox_tracer *out)
 {
-    if (which == CLI_OURS) {
+    if (which == CLI_OURS || which == CLI_VARIANT) {
         dacvox_tracer_blob(out, &s->traversal);
         return 0;
     }
