@@ -293,6 +293,7 @@ static void print_table(cli_ctx *ctx, const bench_row *rows, size_t n)
     fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7s %9s %10s %6s %8s %8s %s%s\n", "scene", "struct", "device",
             "path", "rays", "size", "frames", "ms/frame", "Mrays/s", "hit%", "ours/sv", "ours/th",
             variant ? "ours/var " : "", "clock");
+    /* the ours/var column only when a variant was traced */
     for (i = 0; i < n; i++) {
         const bench_row *r = &rows[i];
         char size[32], ratio[16], ratio_th[16], ratio_var[16];
@@ -300,11 +301,10 @@ static void print_table(cli_ctx *ctx, const bench_row *rows, size_t n)
         format_ratio(ratio, r->ratio);
         format_ratio(ratio_th, r->ratio_thesis);
         format_ratio(ratio_var, r->ratio_variant);
-        if (variant) strcat(ratio_var, " ");
-        else ratio_var[0] = '\0';
-        fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7lld %9.3f %10.1f %6.1f %8s %8s %s%s\n", r->scene,
+        fprintf(ctx->out, "%-24s %-8s %-6s %-9s %-8s %10s %7lld %9.3f %10.1f %6.1f %8s %8s %*s%s%s\n", r->scene,
                 cli_structure_name(r->which), r->device, path_names[r->path], r->shadows ? "shadow" : "primary", size,
-                r->frames, row_ms(r), row_mrays(r), row_hit(r), ratio, ratio_th, ratio_var, row_clock(r));
+                r->frames, row_ms(r), row_mrays(r), row_hit(r), ratio, ratio_th, variant ? 8 : 0, variant ? ratio_var : "",
+                variant ? " " : "", row_clock(r));
     }
 }
 
