@@ -954,6 +954,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_int ka, ba;
     dvt_uint kp, bp;
     dvt_uvec3 p;
+    dvt_uvec3 u; /* in a leaf: the current child's unmirrored cell (or 2^3 block) there */
     dvt_node n;
     dvt_level lv;
     dvt_leaf f;
@@ -1016,6 +1017,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     f.hi = 0u;
     f.c0 = 0u;
     f.c1 = 0u;
+    u.x = 0u;
+    u.y = 0u;
+    u.z = 0u;
     h = s.levels - 1u;
     half_side = 1u << h;
     p.x = dvt_crossed(ax, half_side, 0, kt, ka, kp) != 0u ? half_side : 0u;
@@ -1025,24 +1029,26 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
         dvt_uint dp = s.levels - 1u - h; /* depth of the current child's parent */
         dvt_uint co = (((p.x >> h) & 1u) | (((p.y >> h) & 1u) << 1) | (((p.z >> h) & 1u) << 2)) ^ mm;
         dvt_uint occupied;
-        dvt_uvec3 u; /* inside a leaf: the child's unmirrored cell (or 2^3 block) in the leaf */
         DVT_CHECK_STEP();
         DVT_STEP();
-        u.x = (ax.neg != 0u ? ~p.x : p.x) & lm;
-        u.y = (ay.neg != 0u ? ~p.y : p.y) & lm;
-        u.z = (az.neg != 0u ? ~p.z : p.z) & lm;
         if (dp < s.inner) {
 #ifdef DVT_NODE_IN_REGISTERS
             occupied = (n.mask >> co) & 1u;
 #else
             occupied = (stack_mask[dp] >> co) & 1u;
 #endif
-        } else if (h == 0u) {
-            occupied = dvt_leaf_cell_bit(s.leaf_log2, f, u);
         } else {
-            /* a 2^3 block of a 4^3 leaf: bits x + 4y + 16z of its 8 cells */
-            dvt_uint w = (u.z >> 1) != 0u ? f.hi : f.lo;
-            occupied = ((w >> (2u * (u.x >> 1) + 8u * (u.y >> 1))) & 0x00330033u) != 0u ? 1u : 0u;
+            /* inside a leaf: the child's unmirrored cell (or 2^3 block) in the leaf */
+            u.x = (ax.neg != 0u ? ~p.x : p.x) & lm;
+            u.y = (ay.neg != 0u ? ~p.y : p.y) & lm;
+            u.z = (az.neg != 0u ? ~p.z : p.z) & lm;
+            if (h == 0u) {
+                occupied = dvt_leaf_cell_bit(s.leaf_log2, f, u);
+            } else {
+                /* a 2^3 block of a 4^3 leaf: bits x + 4y + 16z of its 8 cells */
+                dvt_uint w = (u.z >> 1) != 0u ? f.hi : f.lo;
+                occupied = ((w >> (2u * (u.x >> 1) + 8u * (u.y >> 1))) & 0x00330033u) != 0u ? 1u : 0u;
+            }
         }
         if (occupied != 0u) {
             if (h == 0u) {
