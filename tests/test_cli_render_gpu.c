@@ -230,33 +230,34 @@ static void check_defines(void)
     cli_scene_free(&s);
 }
 
-/* bench --gpu --define: the switches are printed and recorded in the JSON; --define without
- * --gpu is a usage error. */
-static void check_bench_defines(void)
+/* Exit status of the CLI run with args (output and messages discarded). */
+static int cli_status(int argc, const char **args)
 {
-    char json[512], *text;
-    const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "1", "--warmup", "0",
-                          "--paths", "orbit", "--rays", "primary", "--cpu", "none", "--no-baseline", "--define",
-                          "DACVOX_MAX_STEPS=100000u", "--define", "DACVOX_BOUNDS_CHECK", "--json", NULL, "--gpu"};
     FILE *out = tmpfile(), *err = tmpfile();
-    size_t size = 0;
-    snprintf(json, sizeof json, "%s", tu_tmp_path("bench_defines.json"));
-    args[21] = json;
+    int rc = -1;
     CHECK(out && err);
-    if (!out || !err) return;
-    CHECK(dacvox_cli_run(23, (char **)args, out, err) == 0);
+    if (out && err) rc = dacvox_cli_run(argc, (char **)args, out, err);
+    if (out) fclose(out);
+    if (err) fclose(err);
+    return rc;
+}
+
+/* Runs bench with args, args[json_at] set to a temporary JSON file called name; the run must
+ * succeed. Returns the JSON text (free it), NULL when there is none. */
+static char *bench_json(int argc, const char **args, int json_at, const char *name)
+{
+    static char json[512];
+    char *text;
+    size_t size = 0;
+    snprintf(json, sizeof json, "%s", tu_tmp_path(name));
+    args[json_at] = json;
+    CHECK(cli_status(argc, args) == 0);
     text = (char *)tu_read_file(json, &size);
     CHECK(text != NULL);
-    if (text) {
-        text[size] = '\0';
-        CHECK_MSG(strstr(text, "\"gpu_defines\": [\"DACVOX_MAX_STEPS 100000u\", \"DACVOX_BOUNDS_CHECK 1\"]") != NULL,
-                  "%.200s", text);
-        free(text);
-    }
-    CHECK(dacvox_cli_run(22, (char **)args, out, err) == 1); /* the same without --gpu */
-    fclose(out);
-    fclose(err);
+    if (text) text[size] = '\0'; /* tu_read_file leaves room for it */
+    return text;
 }
+
 /* Occurrences of needle in text. */
 static int count(const char *text, const char *needle)
 {
@@ -265,29 +266,35 @@ static int count(const char *text, const char *needle)
     return n;
 }
 
+/* bench --gpu --define: the switches are printed and recorded in the JSON; --define without
+ * --gpu is a usage error. */
+static void check_bench_defines(void)
+{
+    const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "1", "--warmup", "0",
+                          "--paths", "orbit", "--rays", "primary", "--cpu", "none", "--no-baseline", "--define",
+                          "DACVOX_MAX_STEPS=100000u", "--define", "DACVOX_BOUNDS_CHECK", "--json", NULL, "--gpu"};
+    char *text = bench_json(23, args, 21, "bench_defines.json");
+    if (text) {
+        CHECK_MSG(strstr(text, "\"gpu_defines\": [\"DACVOX_MAX_STEPS 100000u\", \"DACVOX_BOUNDS_CHECK 1\"]") != NULL,
+                  "%.200s", text);
+        free(text);
+    }
+    CHECK(cli_status(22, args) == 1); /* the same without --gpu */
+}
+
 /* bench --gpu with the baselines: the three structures take turns, and each GPU row holds its
  * own frames (frames x pixels primary rays) and the same hits (same cells, same cameras);
  * --warmup-seconds is recorded, and refused out of range. */
 static void check_bench_turns(void)
 {
-    char json[512], *text;
     const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "3", "--warmup", "1",
                           "--warmup-seconds", "0.05", "--paths", "orbit,random", "--rays", "primary", "--cpu", "none",
                           "--json", NULL, "--gpu"};
-    FILE *out = tmpfile(), *err = tmpfile();
-    size_t size = 0;
-    snprintf(json, sizeof json, "%s", tu_tmp_path("bench_turns.json"));
-    args[18] = json;
-    CHECK(out && err);
-    if (!out || !err) return;
-    CHECK(dacvox_cli_run(20, (char **)args, out, err) == 0);
-    text = (char *)tu_read_file(json, &size);
-    CHECK(text != NULL);
+    char *text = bench_json(20, args, 18, "bench_turns.json");
     if (text) {
         const char *p = text;
         unsigned long long hits[6];
         int n = 0, i;
-        text[size] = '\0';
         CHECK(strstr(text, "\"warmup_seconds\": 0.05,") != NULL);
         CHECK_MSG(count(text, "\"device\": \"gpu\"") == 6 && count(text, "\"primary_rays\": 768,") == 6, "%.400s", text);
         while (n < 6 && (p = strstr(p, "\"hits\": ")) != NULL) hits[n++] = strtoull(p += 9, NULL, 10);
@@ -298,9 +305,7 @@ static void check_bench_turns(void)
         free(text);
     }
     args[10] = "61";
-    CHECK(dacvox_cli_run(20, (char **)args, out, err) == 1);
-    fclose(out);
-    fclose(err);
+    CHECK(cli_status(20, args) == 1);
 }
 
 /* Value of the number after the first `key` at or after p (0 when absent); *p moves past it. */
@@ -317,24 +322,14 @@ static double json_number(const char **p, const char *key)
  * traced in turns; ours' row carries ours / variant; the JSON records both switch sets. */
 static void check_bench_variant(void)
 {
-    char json[512], *text;
     const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "2", "--warmup", "1",
                           "--warmup-seconds", "0", "--paths", "orbit", "--rays", "primary", "--cpu", "none",
                           "--no-baseline", "--define", "DACVOX_MAX_STEPS=100000u", "--variant", "DACVOX_BOUNDS_CHECK",
                           "--variant", "DACVOX_MAX_STEPS=1u", "--json", NULL, "--gpu"};
-    FILE *out = tmpfile(), *err = tmpfile();
-    size_t size = 0;
-    snprintf(json, sizeof json, "%s", tu_tmp_path("bench_variant.json"));
-    args[25] = json;
-    CHECK(out && err);
-    if (!out || !err) return;
-    CHECK(dacvox_cli_run(27, (char **)args, out, err) == 0);
-    text = (char *)tu_read_file(json, &size);
-    CHECK(text != NULL);
+    char *text = bench_json(27, args, 25, "bench_variant.json");
     if (text) {
         const char *p;
         double ours_hits, ours_mrays, ours_ratio, var_hits, var_mrays;
-        text[size] = '\0';
         CHECK(strstr(text, "\"gpu_defines\": [\"DACVOX_MAX_STEPS 100000u\"]") != NULL);
         CHECK(strstr(text, "\"gpu_variant\": [\"DACVOX_BOUNDS_CHECK 1\", \"DACVOX_MAX_STEPS 1u\"]") != NULL);
         CHECK_MSG(count(text, "\"structure\": \"ours\"") == 1 && count(text, "\"structure\": \"variant\"") == 1,
@@ -354,8 +349,6 @@ static void check_bench_variant(void)
         CHECK(var_mrays > 0 && fabs(ours_ratio - ours_mrays / var_mrays) <= 0.01 * ours_ratio + 1e-3);
         free(text);
     }
-    fclose(out);
-    fclose(err);
 }
 #endif
 

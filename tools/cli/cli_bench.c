@@ -201,13 +201,9 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
             if (s[2] == 'c') a->csv = v;
             else a->json = v;
             i++;
-        } else if (!strcmp(s, "--define")) {
-            if (!cli_gpu_add_define(a->defines, v))
-                return cli_fail(ctx, "bench: --define takes NAME or NAME=VALUE (letters, digits, '_', '.')");
-            i++;
-        } else if (!strcmp(s, "--variant")) {
-            if (!cli_gpu_add_define(a->variant, v))
-                return cli_fail(ctx, "bench: --variant takes NAME or NAME=VALUE (letters, digits, '_', '.')");
+        } else if (!strcmp(s, "--define") || !strcmp(s, "--variant")) {
+            if (!cli_gpu_add_define(s[2] == 'd' ? a->defines : a->variant, v))
+                return cli_fail(ctx, "bench: %s takes NAME or NAME=VALUE (letters, digits, '_', '.')", s);
             i++;
         } else if (!strcmp(s, "--gpu")) a->gpu = 1;
         else if (!strcmp(s, "--no-baseline")) a->baseline = 0;
