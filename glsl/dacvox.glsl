@@ -1072,7 +1072,10 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 n.a = stack_a[dp];
                 n.b = stack_b[dp];
 #endif
-                if (lv.k != dp) lv = dvt_level_get(DVT_BUF_ARG dp); /* a straight descent keeps it */
+                /* read again at every descent, not kept from the last: a descriptor carried
+                 * across steps costs registers, and our blob traced 1.2x slower on an H100 with it
+                 * (docs/PERFORMANCE.md); its words are the same for every ray, so cached */
+                lv = dvt_level_get(DVT_BUF_ARG dp);
                 if ((n.mask & DVT_NODE_READY) == 0u) {
                     n = dvt_ready_node(DVT_BUF_ARG lv, n);
                     stack_mask[dp] = n.mask;
