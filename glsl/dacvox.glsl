@@ -572,8 +572,12 @@ DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
 /* ============================ format: node and leaf fetch ============================ */
 DVT_FN dvt_uint dvt_nonzero_bytes(dvt_uint w)
 {
-    return ((w & 0xFFu) != 0u ? 1u : 0u) | ((w & 0xFF00u) != 0u ? 2u : 0u) | ((w & 0xFF0000u) != 0u ? 4u : 0u) |
-           ((w & 0xFF000000u) != 0u ? 8u : 0u);
+    /* bit i of the result: byte i is not 0. Bit 7 of each byte of t is set when the byte is
+     * not 0 (its low 7 bits carry into bit 7, or bit 7 was set); shifted to bits 0, 8, 16, 24,
+     * one multiply by 2^28 + 2^21 + 2^14 + 2^7 gathers them into bits 28..31 (no other product
+     * lands there, none overlap) */
+    dvt_uint t = (((w & 0x7F7F7F7Fu) + 0x7F7F7F7Fu) | w) & 0x80808080u;
+    return ((t >> 7) * 0x10204080u) >> 28;
 }
 
 /* Header words w, w + 1, w + 2 as the int32 vector they store (an origin or a box corner). */
