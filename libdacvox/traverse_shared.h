@@ -31,19 +31,23 @@ typedef struct dvt_uvec3 {
 
 /* x86-64 without -mpopcnt, with GCC or Clang 14+ on glibc: the batch functions below are built
  * twice, for CPUs with the POPCNT instruction and without, and the loader picks one (an ifunc;
- * 4-9% more rays per second here). The traversal counts bits at every descent. */
+ * our blob traced 1.10x-1.17x faster here). The traversal counts bits at every descent. */
 #if defined(__x86_64__) && defined(__GLIBC__) && !defined(__POPCNT__) && \
     ((defined(__clang__) && __clang_major__ >= 14) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 6))
 #define DVT_CPU_CLONES __attribute__((target_clones("popcnt", "default")))
+#define DVT_BUILTIN_POPCOUNT 1
 #else
 #define DVT_CPU_CLONES
+#if defined(__GNUC__) && defined(__POPCNT__)
+#define DVT_BUILTIN_POPCOUNT 1
+#endif
 #endif
 
 /* Set bits of v, inline: __builtin_popcount is one instruction where the target (or the clone)
- * has POPCNT, else a libgcc call, which only the clones' "default" copy makes. */
+ * has POPCNT; in the clones' "default" copy it is a libgcc call, elsewhere the bit trick below. */
 static inline uint32_t dvt_popcount(uint32_t v)
 {
-#if defined(__GNUC__) && (defined(__POPCNT__) || defined(__x86_64__))
+#ifdef DVT_BUILTIN_POPCOUNT
     return (uint32_t)__builtin_popcount(v);
 #else
     v = v - ((v >> 1) & 0x55555555u);
@@ -55,7 +59,7 @@ static inline uint32_t dvt_popcount(uint32_t v)
 /* Set bits of an 8-bit value (a child mask): four operations, or POPCNT. */
 static inline uint32_t dvt_popcount8(uint32_t v)
 {
-#if defined(__GNUC__) && (defined(__POPCNT__) || defined(__x86_64__))
+#ifdef DVT_BUILTIN_POPCOUNT
     return (uint32_t)__builtin_popcount(v);
 #else
     return (((v * 0x08040201u) >> 3) & 0x11111111u) * 0x11111111u >> 28;
@@ -145,8 +149,8 @@ DVT_C_INLINE dvt_hit dvt_trace_ray(dvt_buf *buf, const dacvox_ray *ray, dvt_uint
     return dvt_trace(buf, o, d, ray->t_max, occlusion_only);
 }
 
-DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _first)(dvt_buf *buf, const dacvox_ray *rays, size_t count, dacvox_hit *hits,
-                                 uint64_t *hits_found)
+DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _first)(dvt_buf *buf, const dacvox_ray *rays, size_t count,
+                                                dacvox_hit *hits, uint64_t *hits_found)
 {
     size_t i;
     uint64_t found = 0;
@@ -167,8 +171,8 @@ DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _first)(dvt_buf *buf, const dacvox_ray *
     *hits_found += found;
 }
 
-DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _any)(dvt_buf *buf, const dacvox_ray *rays, size_t count, uint8_t *occluded,
-                               uint64_t *hits_found)
+DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _any)(dvt_buf *buf, const dacvox_ray *rays, size_t count,
+                                              uint8_t *occluded, uint64_t *hits_found)
 {
     size_t i;
     uint64_t found = 0;
@@ -180,8 +184,8 @@ DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _any)(dvt_buf *buf, const dacvox_ray *ra
     *hits_found += found;
 }
 
-DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _lookup)(dvt_buf *buf, const int32_t *cells, size_t count, uint8_t *values,
-                                  uint64_t *hits_found)
+DVT_CPU_CLONES void DVT_CAT(DVT_PREFIX, _lookup)(dvt_buf *buf, const int32_t *cells, size_t count,
+                                                 uint8_t *values, uint64_t *hits_found)
 {
     size_t i;
     uint64_t found = 0;
