@@ -206,7 +206,8 @@ DVT_TYPEDEF(dvt_scene)
  * It is read in two steps: dvt_fetch_node reads what the occupancy tests need, dvt_ready_node
  * the rest, only once the ray enters one of its children (up to a third of the nodes a ray visits
  * it leaves through empty children only).
- *   blob, fetched: a = node index, b = its rank-directory mask word;
+ *   blob, fetched: a = the offset of its mask's word in the level's rank directory, b = that
+ *                  word (mask bits 17..18: the mask's byte in it, dvt_rank_base);
  *   blob, ready:   a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask;
  *   SVDAG32:       a = the node's word, ready at once;
  *   thesis:        a = the node's word index in the thesis array (its header is DAC value a),
@@ -219,6 +220,7 @@ struct dvt_node {
 DVT_TYPEDEF(dvt_node)
 
 #define DVT_NODE_READY 0x10000u /* in dvt_node.mask: a and b are the ready numbers */
+#define DVT_NODE_BYTE_SHIFT 17u /* blob, fetched: mask bits 17..18 = the mask's byte in word a */
 
 /* A leaf in registers: occupancy bits (lo, hi: cell x + s*y + s*s*z, s = 2 or 4) and, for
  * colour 2^3 leaves, the 8 palette bytes (c0, c1); for colour 4^3 leaves c0 is the leaf index. */
@@ -474,30 +476,20 @@ dvt_level dvt_level_get(uint k)
 
 /* ================================ blob readers ================================= */
 #ifndef DACVOX_SVDAG32
-/* Mask (x) and rank base (y) of node `node` of the rank directory at `base` (libdacvox/rank.h:
- * groups of 45 nodes in 16 words, an anchor count in word 0, three masks and a relative count
- * in each further word). Two reads. */
-struct dvt_rank {
-    dvt_uint mask;
-    dvt_uint base;
-};
-DVT_TYPEDEF(dvt_rank)
-
-DVT_FN dvt_rank dvt_rank_get(DVT_BUF_PARAM dvt_uint base, dvt_uint node)
+/* Rank directories (libdacvox/rank.h): groups of 45 nodes in 16 words, an anchor count in word 0,
+ * three masks and a relative count in each further word. Node v's mask is byte j = v mod 45 - 3q
+ * of word 16 (v / 45) + 1 + q, q = (v mod 45) / 3; that word offset alone gives the group
+ * (offset & ~15) and q (offset & 15, minus 1), so a node is located once, when it is fetched.
+ *
+ * The rank base of the node whose mask is byte j of word `word` (its offset in the directory at
+ * `base`, holding w): the group's anchor, minus or plus the word's relative count (words before
+ * the group's node 21 count down from the anchor), plus the set bits before the mask in w. */
+DVT_FN dvt_uint dvt_rank_base(DVT_BUF_PARAM dvt_uint base, dvt_uint word, dvt_uint w, dvt_uint j)
 {
-    dvt_rank r;
-    dvt_uint group = node / 45u;
-    dvt_uint slot = node - group * 45u;
-    dvt_uint q = slot / 3u;
-    dvt_uint shift = 8u * (slot - q * 3u);
-    dvt_uint group_word = base + group * 16u;
-    dvt_uint anchor = DVT_READ(group_word);
-    dvt_uint w = DVT_READ(group_word + 1u + q);
+    dvt_uint anchor = DVT_READ(base + (word & ~15u));
     dvt_uint relative = w >> 24;
-    dvt_uint before = DVT_POPCOUNT(w & ((1u << shift) - 1u));
-    r.mask = (w >> shift) & 0xFFu;
-    r.base = q < 7u ? anchor - relative + before : anchor + relative + before;
-    return r;
+    dvt_uint before = DVT_POPCOUNT(w & ((1u << (8u * j)) - 1u));
+    return (word & 15u) < 8u ? anchor - relative + before : anchor + relative + before;
 }
 
 /* Bits [bit, bit + b) from word w on (b in 1..32); the second word only when they reach it. */
@@ -745,31 +737,28 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
     dvt_uint group = v / 45u;
     dvt_uint slot = v - group * 45u;
     dvt_uint q = slot / 3u;
-    n.b = DVT_READ(lv.rank + group * 16u + 1u + q);
-    n.mask = (n.b >> (8u * (slot - q * 3u))) & 0xFFu;
-    n.a = v;
+    dvt_uint word = group * 16u + 1u + q;
+    dvt_uint j = slot - 3u * q;
+    n.b = DVT_READ(lv.rank + word);
+    n.mask = ((n.b >> (8u * j)) & 0xFFu) | (j << DVT_NODE_BYTE_SHIFT);
+    n.a = word;
     return n;
 }
 
 /* The rest, before a child is entered: the rank base from the group's anchor (one read, the
- * mask word's line) and, where the level has unique children, the unique mask and base (two). */
+ * mask word's line) and, where the level has unique children, the unique mask and base (two:
+ * the unique-mask directory has the same layout, so the node's word and byte are the same). */
 DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
 {
     dvt_node r;
-    dvt_uint group = n.a / 45u;
-    dvt_uint slot = n.a - group * 45u;
-    dvt_uint q = slot / 3u;
-    dvt_uint shift = 8u * (slot - q * 3u);
-    dvt_uint anchor = DVT_READ(lv.rank + group * 16u);
-    dvt_uint relative = n.b >> 24;
-    dvt_uint before = DVT_POPCOUNT(n.b & ((1u << shift) - 1u));
-    r.mask = n.mask | DVT_NODE_READY;
-    r.a = q < 7u ? anchor - relative + before : anchor + relative + before;
+    dvt_uint j = (n.mask >> DVT_NODE_BYTE_SHIFT) & 3u;
+    r.mask = (n.mask & 0xFFu) | DVT_NODE_READY;
+    r.a = dvt_rank_base(DVT_BUF_ARG lv.rank, n.a, n.b, j);
     r.b = 0u;
     if (lv.unique != 0u) {
-        dvt_rank u = dvt_rank_get(DVT_BUF_ARG lv.urank, n.a);
-        r.mask = r.mask | (u.mask << 8);
-        r.b = u.base;
+        dvt_uint w = DVT_READ(lv.urank + n.a);
+        r.mask = r.mask | (((w >> (8u * j)) & 0xFFu) << 8);
+        r.b = dvt_rank_base(DVT_BUF_ARG lv.urank, n.a, w, j);
     }
     return r;
 }
