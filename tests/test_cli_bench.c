@@ -2,12 +2,13 @@
  * has a row per structure (ours, SVDAG32, the thesis DAC) with the same hits (same cells, same
  * cameras), and ours' rows carry both ratios, equal to the quotients of the Mrays/s columns; the
  * JSON has the same rows; --no-baseline leaves ours alone; --warmup-seconds out of range and
- * --variant without --gpu are refused. */
+ * --variant without --gpu are refused; a blob too big to decode gets no baseline, with a hint. */
 #include "harness.h"
 
 #include "cli_capture.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define CSV_HEADER                                                                                                  \
@@ -141,10 +142,36 @@ static void warmup_seconds(void)
     }
 }
 
+/* A .dacvox of more cells than the decoder's limit (gen:sphere:404, 34.5 M) has no baselines,
+ * which are built from its cells: bench names the limit and --no-baseline, and with
+ * --no-baseline it times the blob. */
+static void big_blob(void)
+{
+    const char *path = tu_tmp_path("big.dacvox");
+    const char *conv[] = {"convert", "gen:sphere:404", path, NULL};
+    const char *args[] = {"bench", path, "--size", "8x8", "--frames", "1", "--paths", "orbit", "--rays",
+                          "primary", "--cpu", "1", NULL, NULL};
+    char *out = NULL, *err = NULL;
+    CHECK_MSG(run(&out, &err, conv) == 0, "convert: %s", err);
+    free(out);
+    free(err);
+    CHECK_MSG(run(&out, &err, args) == 1 && strstr(err, "no baseline") && strstr(err, "--no-baseline") &&
+                  strstr(err, "more than the limit"),
+              "%s", err);
+    free(out);
+    free(err);
+    args[12] = "--no-baseline";
+    CHECK_MSG(run(&out, &err, args) == 0 && strstr(out, "ours") != NULL && strstr(out, "svdag32") == NULL, "%s", err);
+    free(out);
+    free(err);
+    remove(path);
+}
+
 int main(void)
 {
     bench(1);
     bench(0);
     warmup_seconds();
+    big_blob();
     return tu_finish("test_cli_bench");
 }

@@ -160,6 +160,10 @@ static int load_blob(cli_ctx *ctx, const char *spec, const cli_scene_request *re
     blob_box(out);
     if (!req->want_svdag32 && !req->want_thesis) return 0;
     st = dacvox_blob_decode_voxels(out->words, out->num_words, NULL, &v, &n, &e);
+    /* the baselines are built from the blob's cells; our blob itself needs none of them */
+    if (st == DACVOX_ERROR_LIMIT)
+        return cli_fail(ctx, "%s: no baseline: %s (bench --no-baseline, or render and trace without --baseline, "
+                        "trace the blob as it is)", spec, e.message);
     if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
     rc = req->want_svdag32 ? svdag_from_voxels(ctx, spec, v, (size_t)n, out) : 0;
     if (!rc && req->want_thesis) rc = thesis_from_voxels(ctx, spec, v, (size_t)n, out);
