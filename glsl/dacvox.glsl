@@ -115,8 +115,8 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 /* Where the step loop keeps the current inner node. The SVDAG32 and thesis readers: in
  * registers, taken back from the stack on a pop; our blob's: read from the stack at every step.
  * Each is the faster one for its reader on an H100 (registers: SVDAG32 1.55x-1.65x and thesis
- * 1.05x faster; our blob's three-word node 1.07x slower, docs/PERFORMANCE.md). The steps, the
- * reads of the scene and the answers are the same either way. */
+ * 1.05x faster; our blob's three-word node 1.12x slower, side by side: docs/PERFORMANCE.md).
+ * The steps, the reads of the scene and the answers are the same either way. */
 #if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS)
 #define DVT_NODE_IN_REGISTERS
 #endif

@@ -4,8 +4,9 @@
  * switch lines it builds, our blob's shader with checked mode and shared levels (same images),
  * a step cap of 1 (every ray misses: the switches reach the shader) and a switch that breaks
  * the compile (an error, not a crash). Then the structures' buffers kept side by side
- * (cli_gpu_select), and bench --gpu taking turns between them, with --define and --variant. Skips (77) when no GL 4.3 context can be made (or the
- * CLI was built without tools/gpu), after the define checks. */
+ * (cli_gpu_select), and bench --gpu taking turns between them, with --define and --variant.
+ * Skips (77) when no GL 4.3 context can be made (or the CLI was built without tools/gpu), after
+ * the define checks. */
 #include "harness.h"
 
 #include "cli.h"

@@ -608,11 +608,9 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
     for (i = 0; i < a.scene_count; i++) {
         cli_scene s;
         gpu_row_index gpu_rows;
-        int w, p, v, failed = 0;
+        int w, failed = 0;
         if (cli_scene_load(ctx, a.scenes[i], &a.req, &s)) goto done;
-        for (w = 0; w < CLI_STRUCTURES; w++)
-            for (p = 0; p < PATH_COUNT; p++)
-                for (v = 0; v < 2; v++) gpu_rows[w][p][v] = NO_ROW;
+        memset(gpu_rows, 0xFF, sizeof gpu_rows); /* every entry NO_ROW */
         for (w = 0; w < CLI_STRUCTURES && !failed; w++) {
             int on_gpu = 0;
             if ((w == CLI_SVDAG32 || w == CLI_THESIS) && !a.baseline) continue;
