@@ -632,6 +632,7 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
         }
 #if defined(DACVOX_CLI_GPU)
         if (!failed && gpu) failed = bench_gpu(ctx, &a, &s, gpu, rows, gpu_rows);
+        if (gpu) cli_gpu_unload(gpu); /* no structure of this scene stays on the card */
 #endif
         cli_scene_free(&s);
         if (failed) goto done;

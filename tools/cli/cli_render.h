@@ -95,6 +95,8 @@ const char *cli_gpu_renderer(const cli_gpu *gpu);
 /* Uploads the scene's blob (CLI_OURS, CLI_VARIANT), its SVDAG32 or its thesis DAC and selects
  * it (with its shader). Each structure has its own buffers: uploading one keeps the others on the card. */
 dacvox_status cli_gpu_upload(cli_gpu *gpu, const cli_scene *s, cli_structure which, dacvox_error *err);
+/* Frees every uploaded structure's buffers (bench: before the next scene; shaders are kept). */
+void cli_gpu_unload(cli_gpu *gpu);
 /* Makes an uploaded structure the one frames trace (INVALID_ARGUMENT if it was not uploaded). */
 dacvox_status cli_gpu_select(cli_gpu *gpu, cli_structure which, dacvox_error *err);
 /* Seconds a frame took: the GL_TIME_ELAPSED query around the dispatch (0 where the driver's

@@ -346,16 +346,23 @@ dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_r
     return DACVOX_OK;
 }
 
+void cli_gpu_unload(cli_gpu *g)
+{
+    int k;
+    for (k = 0; k < CLI_STRUCTURES; k++) {
+        dacvox_gpu_buffer_destroy(g->scene[k]);
+        dacvox_gpu_buffer_destroy(g->palette[k]);
+        g->scene[k] = g->palette[k] = NULL;
+    }
+}
+
 void cli_gpu_close(cli_gpu *g)
 {
     int k;
     if (!g) return;
     dacvox_gpu_buffer_destroy(g->image);
-    for (k = 0; k < CLI_STRUCTURES; k++) {
-        dacvox_gpu_buffer_destroy(g->scene[k]);
-        dacvox_gpu_buffer_destroy(g->palette[k]);
-        dacvox_gpu_program_destroy(g->program[k]);
-    }
+    cli_gpu_unload(g);
+    for (k = 0; k < CLI_STRUCTURES; k++) dacvox_gpu_program_destroy(g->program[k]);
     dacvox_gpu_destroy(g->gpu);
     free(g->pixels);
     free(g);

@@ -167,7 +167,9 @@ dacvox_status dacvox_gpu_buffer_create(dacvox_gpu *gpu, const void *data, size_t
     b->bytes = bytes;
     gl->GenBuffers(1, &b->id);
     gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, b->id);
-    gl->BufferData(GL_SHADER_STORAGE_BUFFER, (GLsizeiptr)bytes, data, GL_DYNAMIC_COPY);
+    /* a buffer made from data is the scene, a palette or rays: written once, read by shaders;
+     * one made empty is an output, read back */
+    gl->BufferData(GL_SHADER_STORAGE_BUFFER, (GLsizeiptr)bytes, data, zeros ? GL_DYNAMIC_READ : GL_STATIC_DRAW);
     gl->BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     free(zeros);
     if ((st = dv_gpu_check(gpu, "buffer", err)) != DACVOX_OK) {
