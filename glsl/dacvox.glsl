@@ -120,6 +120,7 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS)
 #define DVT_NODE_IN_REGISTERS
 #endif
+/* DVT_EXP_* switches below are measurement experiments, off unless defined: glsl/README.md. */
 
 /* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1): the per-ray stack depth. */
 #define DVT_MAX_INNER 20u
@@ -186,6 +187,7 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #define DVT_LEAF_GEOM4 2u    /* geometry 4^3, 64-bit masks (also SVDAG32) */
 #define DVT_LEAF_COLOR2 3u   /* colour 2^3, 8 palette bytes */
 #define DVT_LEAF_COLOR4 4u   /* colour 4^3, 64 palette bytes */
+#define DVT_LEAF_ANY 5u      /* dvt_trace_leaves: the blob's, read from its header */
 
 /* ==================================== types ===================================== */
 /* What the traversal needs from the header, read once per query. */
@@ -459,7 +461,11 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
 dvt_level dvt_level_get(uint k)
 {
     dvt_level l;
+#ifdef DVT_EXP_REC_CONST
+    uint rec = DV_BLOB_HEADER_WORDS + k * DV_BLOB_DIR_RECORD_WORDS;
+#else
     uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) + k * DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
+#endif
     l.k = k;
     l.rank = DVT_READ_HDR(rec + DV_BLOB_DIR_RANK_BASE);
     l.urank = DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE_RANK_BASE);
@@ -495,9 +501,18 @@ DVT_FN dvt_uint dvt_rank_base(DVT_BUF_PARAM dvt_uint base, dvt_uint word, dvt_ui
 /* Bits [bit, bit + b) from word w on (b in 1..32); the second word only when they reach it. */
 DVT_FN dvt_uint dvt_read_field(DVT_BUF_PARAM dvt_uint w, dvt_uint bit, dvt_uint b)
 {
+#ifdef DVT_EXP_FIELD2
+    /* no branch: the second read is of word w again when the field ends in w */
+    dvt_uint two = bit + b > 32u ? 1u : 0u;
+    dvt_uint hi = DVT_READ(w + two);
+    dvt_uint v = DVT_READ(w) >> bit;
+    if (two != 0u) v = v | (hi << (32u - bit));
+    return v & (0xFFFFFFFFu >> (32u - b));
+#else
     dvt_uint v = DVT_READ(w) >> bit;
     if (bit + b > 32u) v = v | (DVT_READ(w + 1u) << (32u - bit));
     return v & (0xFFFFFFFFu >> (32u - b));
+#endif
 }
 
 DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
@@ -709,6 +724,18 @@ DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 
     return (dvt_dac_get(DVT_BUF_ARG lv, leaf) >> 8) & 0xFFu;
 }
 #else
+/* The blob's leaf kind (DVT_LEAF_*), from its flags. */
+DVT_FN dvt_uint dvt_read_kind(DVT_BUF_ONLY_PARAM)
+{
+    dvt_uint flags = DVT_READ_HDR(DV_BLOB_HDR_FLAGS);
+    dvt_uint leaf_log2 = (flags & DV_BLOB_FLAG_LEAF_LOG2_MASK) >> DV_BLOB_FLAG_LEAF_LOG2_SHIFT;
+    if ((flags & DV_BLOB_FLAG_GEOMETRY_ONLY) != 0u) {
+        if ((flags & DV_BLOB_FLAG_LEAF_MASKS_INLINE) != 0u) return DVT_LEAF_INLINE;
+        return leaf_log2 == 1u ? DVT_LEAF_GEOM2 : DVT_LEAF_GEOM4;
+    }
+    return leaf_log2 == 1u ? DVT_LEAF_COLOR2 : DVT_LEAF_COLOR4;
+}
+
 DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
 {
     dvt_scene s;
@@ -716,12 +743,7 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.levels = DVT_READ_HDR(DV_BLOB_HDR_LEVELS);
     s.inner = DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS);
     s.leaf_log2 = (flags & DV_BLOB_FLAG_LEAF_LOG2_MASK) >> DV_BLOB_FLAG_LEAF_LOG2_SHIFT;
-    if ((flags & DV_BLOB_FLAG_GEOMETRY_ONLY) != 0u) {
-        if ((flags & DV_BLOB_FLAG_LEAF_MASKS_INLINE) != 0u) s.kind = DVT_LEAF_INLINE;
-        else s.kind = s.leaf_log2 == 1u ? DVT_LEAF_GEOM2 : DVT_LEAF_GEOM4;
-    } else {
-        s.kind = s.leaf_log2 == 1u ? DVT_LEAF_COLOR2 : DVT_LEAF_COLOR4;
-    }
+    s.kind = dvt_read_kind(DVT_BUF_ONLY_ARG);
     s.leaves = DVT_READ_HDR(DV_BLOB_HDR_LEAVES_OFFSET);
     s.root = 0u;
     s.org = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_ORIGIN);
@@ -776,8 +798,16 @@ DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
     dvt_uint below = (1u << c) - 1u;
     dvt_uint umask = (n.mask >> 8) & 0xFFu;
     dvt_uint urank = n.b + DVT_POPCOUNT8(umask & below);
+#ifdef DVT_EXP_CHILD_SELECT
+    /* no branch: the DAC is read for a unique child too (an index below its count) */
+    dvt_uint si = n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below) - urank;
+    dvt_uint unique = (umask >> c) & 1u;
+    dvt_uint shared_v = dvt_dac_get(DVT_BUF_ARG lv, unique != 0u ? 0u : si);
+    return unique != 0u ? lv.first_unique + urank : shared_v;
+#else
     if (((umask >> c) & 1u) != 0u) return lv.first_unique + urank;
     return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below) - urank);
+#endif
 }
 
 /* Leaf v (with inline masks: the mask itself) into registers. */
@@ -814,8 +844,16 @@ DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
 #endif
 
 /* Occupancy bit of cell u (coordinates inside the leaf, 0..side-1). */
-DVT_FN dvt_uint dvt_leaf_cell_bit(dvt_uint leaf_log2, dvt_leaf f, dvt_uvec3 u)
+DVT_FN dvt_uint dvt_leaf_cell_bit(dvt_uint leaf_log2, dvt_uint kind, dvt_leaf f, dvt_uvec3 u)
 {
+#if defined(DVT_EXP_C2_BYTES) && !defined(DACVOX_THESIS) /* thesis leaves keep an index in c0 */
+    if (kind == DVT_LEAF_COLOR2) {
+        dvt_uint cell = u.x + 2u * u.y + 4u * u.z;
+        return (((cell < 4u ? f.c0 : f.c1) >> (8u * (cell & 3u))) & 0xFFu) != 0u ? 1u : 0u;
+    }
+#else
+    DVT_UNUSED(kind);
+#endif
     if (leaf_log2 == 1u) return (f.lo >> (u.x + 2u * u.y + 4u * u.z)) & 1u;
     {
         dvt_uint bit = u.x + 4u * u.y + 16u * u.z;
@@ -944,7 +982,7 @@ DVT_FN dvt_hit dvt_no_hit(void)
  * one is left through the plane crossed first, popping while that plane is also the parent's
  * far plane. Positions are integers, so no epsilon and no restart from the root; the stack
  * holds each inner node on the path (mask, rank bases), the leaf lives in registers. */
-DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only)
+DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only, dvt_uint kind)
 {
     dvt_hit r = dvt_no_hit();
     dvt_scene s = dvt_read_scene(DVT_BUF_ONLY_ARG);
@@ -963,10 +1001,17 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 #ifndef DACVOX_SVDAG32
     dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
 #endif
+#ifdef DVT_EXP_MASK_REG
+    dvt_uint cur_mask;
+#endif
     DVT_CHECK_STEPS_INIT(s);
 
     DVT_CHECK_SCENE(s);
     if (s.inner == 0u) return r;
+    if (kind != DVT_LEAF_ANY) { /* a constant: the compiler drops the other kinds' code */
+        s.kind = kind;
+        s.leaf_log2 = kind == DVT_LEAF_GEOM4 || kind == DVT_LEAF_COLOR4 ? 2u : 1u;
+    }
     /* crossings at t = +inf (still axes, overflow) never happen; a NaN t_max is no limit */
     t_lim = t_max < DVT_FLT_MAX ? t_max : DVT_FLT_MAX;
     if (dvt_finite(o.x) == 0u || dvt_finite(o.y) == 0u || dvt_finite(o.z) == 0u || dvt_finite(d.x) == 0u ||
@@ -1009,6 +1054,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     lv = dvt_level_get(DVT_BUF_ARG 0u);
     n = dvt_root(DVT_BUF_ARG lv, s);
     stack_mask[0] = n.mask;
+#ifdef DVT_EXP_MASK_REG
+    cur_mask = n.mask;
+#endif
     stack_a[0] = n.a;
 #ifndef DACVOX_SVDAG32
     stack_b[0] = n.b;
@@ -1036,6 +1084,8 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
         if (h >= s.leaf_log2) {
 #ifdef DVT_NODE_IN_REGISTERS
             occupied = (n.mask >> co) & 1u;
+#elif defined(DVT_EXP_MASK_REG)
+            occupied = (cur_mask >> co) & 1u;
 #else
             occupied = (stack_mask[dp] >> co) & 1u;
 #endif
@@ -1045,7 +1095,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             u.y = (ay.neg != 0u ? ~p.y : p.y) & lm;
             u.z = (az.neg != 0u ? ~p.z : p.z) & lm;
             if (h == 0u) {
-                occupied = dvt_leaf_cell_bit(s.leaf_log2, f, u);
+                occupied = dvt_leaf_cell_bit(s.leaf_log2, s.kind, f, u);
             } else {
                 /* a 2^3 block of a 4^3 leaf: bits x + 4y + 16z of its 8 cells */
                 dvt_uint w = (u.z >> 1) != 0u ? f.hi : f.lo;
@@ -1057,6 +1107,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 r.hit = 1u;
                 r.t = kt;
                 if (occlusion_only == 0u) {
+#ifdef DVT_EXP_ORG_AT_HIT
+                    s.org = dvt_read_scene(DVT_BUF_ONLY_ARG).org;
+#endif
                     r.cell.x = s.org.x + DVT_I(ax.neg != 0u ? side - 1u - p.x : p.x);
                     r.cell.y = s.org.y + DVT_I(ay.neg != 0u ? side - 1u - p.y : p.y);
                     r.cell.z = s.org.z + DVT_I(az.neg != 0u ? side - 1u - p.z : p.z);
@@ -1091,6 +1144,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
                     n = dvt_fetch_node(DVT_BUF_ARG lv, v);
                     stack_mask[dp + 1u] = n.mask;
+#ifdef DVT_EXP_MASK_REG
+                    cur_mask = n.mask;
+#endif
                     stack_a[dp + 1u] = n.a;
 #ifndef DACVOX_SVDAG32
                     stack_b[dp + 1u] = n.b;
@@ -1125,6 +1181,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             if (((pa >> h) & 1u) != 0u) {
                 h = h + DVT_FIND_LSB(~(pa >> h));
                 if (h >= s.levels) return r;
+#if defined(DVT_EXP_MASK_REG) && !defined(DVT_NODE_IN_REGISTERS)
+                if (h >= s.leaf_log2) cur_mask = stack_mask[s.levels - 1u - h];
+#endif
 #ifdef DVT_NODE_IN_REGISTERS
                 dp = s.levels - 1u - h; /* the node there comes back from the stack */
                 if (h >= s.leaf_log2) {
@@ -1146,6 +1205,20 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
         }
     }
     return r;
+}
+
+DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only)
+{
+#if defined(DVT_EXP_SPECIALIZE) && !defined(DACVOX_SVDAG32) && !defined(DACVOX_THESIS)
+    dvt_uint kind = dvt_read_kind(DVT_BUF_ONLY_ARG);
+    if (kind == DVT_LEAF_COLOR2) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_COLOR2);
+    if (kind == DVT_LEAF_INLINE) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_INLINE);
+    if (kind == DVT_LEAF_GEOM2) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_GEOM2);
+    if (kind == DVT_LEAF_GEOM4) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_GEOM4);
+    return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_COLOR4);
+#else
+    return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_ANY);
+#endif
 }
 
 /* Palette index of world cell `cell` (0 = empty or outside the box; 1 for any solid cell of a
@@ -1184,7 +1257,7 @@ DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
     u.x = r.x & lm;
     u.y = r.y & lm;
     u.z = r.z & lm;
-    if (dvt_leaf_cell_bit(s.leaf_log2, f, u) == 0u) return 0u;
+    if (dvt_leaf_cell_bit(s.leaf_log2, s.kind, f, u) == 0u) return 0u;
     return dvt_leaf_color(DVT_BUF_ARG s, f, u);
 }
 

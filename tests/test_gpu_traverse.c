@@ -21,10 +21,16 @@ int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (n
 
 #define RAYS 10000
 
-enum { BLOB, BLOB_SHARED, SVDAG32, THESIS, PROGRAMS };
-static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob", "blob, shared-memory levels", "svdag32", "thesis DAC"};
-static const char *const PROGRAM_DEFINES[PROGRAMS] = {"", "#define DACVOX_SHARED_LEVELS 1\n", "#define DACVOX_SVDAG32 1\n",
-                                                      "#define DACVOX_THESIS 1\n"};
+enum { BLOB, BLOB_SHARED, BLOB_EXP, SVDAG32, THESIS, PROGRAMS };
+static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob", "blob, shared-memory levels",
+                                                    "blob, experimental switches", "svdag32", "thesis DAC"};
+/* BLOB_EXP: every DVT_EXP_* switch of glsl/dacvox.glsl at once (docs/PERFORMANCE.md: each is
+ * timed alone on a card by bench/device_ab.sh; here each must give the CPU's answers) */
+static const char *const PROGRAM_DEFINES[PROGRAMS] = {
+    "", "#define DACVOX_SHARED_LEVELS 1\n",
+    "#define DVT_EXP_SPECIALIZE 1\n#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n#define DVT_EXP_REC_CONST 1\n"
+    "#define DVT_EXP_C2_BYTES 1\n#define DVT_EXP_FIELD2 1\n#define DVT_EXP_CHILD_SELECT 1\n",
+    "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n"};
 
 typedef struct gpu_state {
     dacvox_gpu *gpu;
@@ -214,7 +220,7 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         dacvox_dag_destroy(dag);
         if (!words) continue;
         CHECK_STATUS(dacvox_traversal_init(&trav, words, num, NULL), DACVOX_OK);
-        for (p = BLOB; p <= BLOB_SHARED; p++) {
+        for (p = BLOB; p <= BLOB_EXP; p++) {
             if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
             memset(&t, 0, sizeof t);
             t.scene = name;

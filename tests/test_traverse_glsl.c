@@ -121,7 +121,7 @@ static void check_readers(const char *what, const uint32_t *words, size_t num_wo
             u.x = c % side;
             u.y = c / side % side;
             u.z = c / side / side;
-            value = dvt_leaf_cell_bit(s.leaf_log2, f, u) ? dvt_leaf_color(&b, s, f, u) : 0u;
+            value = dvt_leaf_cell_bit(s.leaf_log2, s.kind, f, u) ? dvt_leaf_color(&b, s, f, u) : 0u;
             bad += value != dv_blob_leaf_cell(words, i, c);
         }
     }

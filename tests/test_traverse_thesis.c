@@ -80,7 +80,7 @@ static void check_readers(const char *what, const dv_thesis *t, const dv_thesis_
                 u.x = c & 1u;
                 u.y = c >> 1 & 1u;
                 u.z = c >> 2 & 1u;
-                bad += dvt_leaf_cell_bit(1u, f, u) != (mask >> c & 1u);
+                bad += dvt_leaf_cell_bit(1u, DVT_LEAF_COLOR2, f, u) != (mask >> c & 1u);
                 if (mask >> c & 1u) bad += dvt_leaf_color(&b, s, f, u) != t->words[t->words[at + 1 + k++]] >> 8;
             }
             continue;

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# One call of the device tool (bench/device_prepare.sh filled .devbench): the driver's shader
+# statistics, then side-by-side benches on the card, saved after each into $OUT/r.tgz:
+#   vk.tsv        vk_shader_stats of ours, SVDAG32, thesis and every device_variants.txt set
+#   v<i>.csv      ours against variant i (--variant: both shaders take turns), thesis models
+#   a.csv         ours, SVDAG32 and thesis on the thesis models
+#   b.csv         the same on the default and the --read-cost 8 blobs of those models
+cd "$(dirname "$0")"
+for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
+export LD_LIBRARY_PATH=$PWD/lib MESA_SHADER_CACHE_DIR=/tmp/mc
+R=/tmp/res; mkdir -p $R
+save() { (cd $R && tar czf "$OUT/r.tgz" .); }
+nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv > $R/card.txt 2>&1; cat $R/card.txt
+vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err; }
+vk || { export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json; vk; }
+cat $R/vk.err; grep -i "regist\|spill\|local\|instr" $R/vk.tsv | head -40; save
+B="--gpu --cpu none --size 1920x1080 --warmup 3 --paths orbit --rays primary"
+q() { grep -v "Mrays/s$" | grep -iv "^scene\\|gltimer" | tail -4; date +%T; }
+i=0
+while read -r name defs; do
+  case $name in ''|'#'*) continue;; esac
+  i=$((i+1)); echo "== variant $i $name $defs" | tee -a $R/variants.txt
+  timeout 60 ./dacvox bench T/*.vox $B --frames 5 --no-baseline $(for d in ${defs//,/ }; do echo --variant $d; done) \
+    --csv $R/v$i.csv 2>&1 | q
+  save
+  if [ $i = 3 ]; then timeout ${LIMIT_A:-150} ./dacvox bench T/*.vox $B --frames 8 --csv $R/a.csv 2>&1 | q; save; fi
+done < variants.txt
+timeout ${LIMIT_B:-100} ./dacvox bench R/*.dacvox $B --frames 4 --csv $R/b.csv 2>&1 | q; save
+ls $R

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Fills .devbench/ (git-ignored) for one call of the device tool (../.library/device): a
+# Release CLI with its libpng/libz, the 13 thesis models from ../shared/corpus/thesis, each also
+# as a default and a --read-cost 8 blob, vk_shader_stats and the SPIR-V of every switch that
+# bench/device_ab.sh times. Then, on the card (carry .gl and .devbench):
+#   cd .devbench && bash device_ab.sh
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+d=$root/.devbench
+cmake -S "$root" -B "$root/build-rel" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDACVOX_BUILD_TESTS=OFF \
+  -DDACVOX_BUILD_BENCH=OFF -DDACVOX_OSMESA_INCLUDE_DIR=OFF -DDACVOX_OSMESA_LIBRARY=OFF \
+  -DDACVOX_BUILD_EXAMPLES=OFF -DDACVOX_BUILD_PYTHON=OFF >/dev/null
+cmake --build "$root/build-rel" >/dev/null
+mkdir -p "$d/lib" "$d/T" "$d/R"
+cp "$root/build-rel/tools/cli/dacvox" "$root/bench/device_ab.sh" "$d/"
+cp "$root/bench/device_variants.txt" "$d/variants.txt"
+cp -L /lib/x86_64-linux-gnu/libpng16.so.16 /lib/x86_64-linux-gnu/libz.so.1 "$d/lib/"
+cp "$root/../shared/corpus/thesis/"*.vox "$d/T/"
+for m in "$d"/T/*.vox; do
+  b=$(basename "$m" .vox)
+  "$d/dacvox" convert "$m" "$d/R/${b}_d.dacvox" >/dev/null
+  "$d/dacvox" convert "$m" "$d/R/${b}_p.dacvox" --read-cost 8 >/dev/null
+done
+cc -std=c99 -O2 -Wall -o "$d/vk_shader_stats" "$root/bench/vk_shader_stats.c" -lvulkan
+rm -rf "$d/vk"
+"$root/bench/vk_shader_stats.sh" "$d/vk" $(awk '$1 !~ /^#/ && NF == 2 {print $1 "=" $2}' "$root/bench/device_variants.txt") >/dev/null
+rm -f "$d"/vk/*.comp "$d"/vk/*.log "$d"/vk/main.glsl
+du -sh "$d"
