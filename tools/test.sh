@@ -8,11 +8,11 @@ JOBS="${JOBS:-$(nproc)}"
 
 "$ROOT/tools/setup-debian.sh"
 
-run_suite() {  # run_suite BUILD_DIR CMAKE_ARGS...
+run_suite() {  # run_suite BUILD_DIR CMAKE_ARGS...   (TEST_ENV: extra VAR=value words for ctest)
   local dir="$1"; shift
   cmake -S "$ROOT" -B "$dir" -G Ninja -DDACVOX_WERROR=ON "$@" >/dev/null
   cmake --build "$dir" -j "$JOBS"
-  (cd "$dir" && MESA_SHADER_CACHE_DIR="$dir/mesa-cache" ctest --output-on-failure -j "$JOBS")
+  (cd "$dir" && env ${TEST_ENV:-} MESA_SHADER_CACHE_DIR="$dir/mesa-cache" ctest --output-on-failure -j "$JOBS")
 }
 
 echo "== build and test (gcc, RelWithDebInfo, -Werror, examples)"
@@ -33,5 +33,11 @@ CMAKE_BUILD_PARALLEL_LEVEL="$JOBS" "$PY_VENV/bin/python" -m pip install -q --no-
   "$PY_VENV/bin/python" -m pytest -q -p no:cacheprovider "$ROOT/bindings/python/tests")
 
 echo "== build and test (ASan + UBSan)"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  run_suite "$ROOT/build/ci-asan" -DCMAKE_BUILD_TYPE=Debug -DDACVOX_SANITIZE=ON -DDACVOX_BUILD_BENCH=OFF
+# Mesa 22.3.6-1+deb12u2's EGL unloads its llvmpipe driver at eglTerminate, so LeakSanitizer can
+# no longer scan the driver's globals and reports what they still point to as leaks ("<unknown
+# module>", realloc). Preloading the driver keeps it mapped; then nothing is reported.
+TEST_ENV=""
+SWRAST=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+if [ -f "$SWRAST" ]; then TEST_ENV="LD_PRELOAD=$SWRAST"; fi
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  TEST_ENV="$TEST_ENV" run_suite "$ROOT/build/ci-asan" -DCMAKE_BUILD_TYPE=Debug -DDACVOX_SANITIZE=ON -DDACVOX_BUILD_BENCH=OFF
