@@ -7,6 +7,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 d=$root/.devbench
+# .devbench travels as a carried path, so git must ignore it (and .gl, the device README's GL loaders)
+ex=$(cd "$root" && realpath -m "$(git rev-parse --git-path info/exclude)")
+for p in /.devbench/ /.gl/; do grep -qxF "$p" "$ex" 2>/dev/null || echo "$p" >>"$ex"; done
 cmake -S "$root" -B "$root/build-rel" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDACVOX_BUILD_TESTS=OFF \
   -DDACVOX_BUILD_BENCH=OFF -DDACVOX_OSMESA_INCLUDE_DIR=OFF -DDACVOX_OSMESA_LIBRARY=OFF \
   -DDACVOX_BUILD_EXAMPLES=OFF -DDACVOX_BUILD_PYTHON=OFF >/dev/null
