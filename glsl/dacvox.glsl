@@ -724,10 +724,9 @@ DVT_FN dvt_uint dvt_leaf_color(DVT_BUF_PARAM dvt_scene s, dvt_leaf f, dvt_uvec3 
     return (dvt_dac_get(DVT_BUF_ARG lv, leaf) >> 8) & 0xFFu;
 }
 #else
-/* The blob's leaf kind (DVT_LEAF_*), from its flags. */
-DVT_FN dvt_uint dvt_read_kind(DVT_BUF_ONLY_PARAM)
+/* The leaf kind (DVT_LEAF_*) of a blob with these header flags. */
+DVT_FN dvt_uint dvt_kind_of(dvt_uint flags)
 {
-    dvt_uint flags = DVT_READ_HDR(DV_BLOB_HDR_FLAGS);
     dvt_uint leaf_log2 = (flags & DV_BLOB_FLAG_LEAF_LOG2_MASK) >> DV_BLOB_FLAG_LEAF_LOG2_SHIFT;
     if ((flags & DV_BLOB_FLAG_GEOMETRY_ONLY) != 0u) {
         if ((flags & DV_BLOB_FLAG_LEAF_MASKS_INLINE) != 0u) return DVT_LEAF_INLINE;
@@ -743,7 +742,7 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.levels = DVT_READ_HDR(DV_BLOB_HDR_LEVELS);
     s.inner = DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS);
     s.leaf_log2 = (flags & DV_BLOB_FLAG_LEAF_LOG2_MASK) >> DV_BLOB_FLAG_LEAF_LOG2_SHIFT;
-    s.kind = dvt_read_kind(DVT_BUF_ONLY_ARG);
+    s.kind = dvt_kind_of(flags);
     s.leaves = DVT_READ_HDR(DV_BLOB_HDR_LEAVES_OFFSET);
     s.root = 0u;
     s.org = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_ORIGIN);
@@ -1210,7 +1209,7 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
 DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only)
 {
 #if defined(DVT_EXP_SPECIALIZE) && !defined(DACVOX_SVDAG32) && !defined(DACVOX_THESIS)
-    dvt_uint kind = dvt_read_kind(DVT_BUF_ONLY_ARG);
+    dvt_uint kind = dvt_kind_of(DVT_READ_HDR(DV_BLOB_HDR_FLAGS));
     if (kind == DVT_LEAF_COLOR2) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_COLOR2);
     if (kind == DVT_LEAF_INLINE) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_INLINE);
     if (kind == DVT_LEAF_GEOM2) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_GEOM2);
