@@ -309,6 +309,28 @@ static void check_bench_turns(void)
     CHECK(cli_status(20, args) == 1);
 }
 
+/* bench --gpu over two scenes: the second scene's structures are uploaded after the first's
+ * were freed (cli_gpu_unload), and each scene's three rows trace the same hits. */
+static void check_bench_two_scenes(void)
+{
+    const char *args[] = {"dacvox", "bench", "gen:menger:2", "gen:sphere:12", "--size", "16x16", "--frames", "1",
+                          "--warmup", "0", "--paths", "orbit", "--rays", "primary", "--cpu", "none",
+                          "--json", NULL, "--gpu"};
+    char *text = bench_json(19, args, 17, "bench_two_scenes.json");
+    if (text) {
+        const char *p = text;
+        unsigned long long hits[6];
+        int n = 0, i;
+        CHECK_MSG(count(text, "\"device\": \"gpu\"") == 6, "%.400s", text);
+        while (n < 6 && (p = strstr(p, "\"hits\": ")) != NULL) hits[n++] = strtoull(p += 9, NULL, 10);
+        CHECK(n == 6);
+        /* rows: menger ours, svdag32, thesis, then the sphere's */
+        for (i = 0; i < n; i++) CHECK_MSG(hits[i] == hits[i / 3 * 3], "row %d: %llu hits, not %llu", i, hits[i], hits[i / 3 * 3]);
+        CHECK(n == 6 && hits[0] > 0 && hits[3] > 0 && hits[0] != hits[3]);
+        free(text);
+    }
+}
+
 /* Value of the number after the first `key` at or after p (0 when absent); *p moves past it. */
 static double json_number(const char **p, const char *key)
 {
@@ -379,6 +401,7 @@ int main(void)
     check_defines();
     check_bench_defines();
     check_bench_turns();
+    check_bench_two_scenes();
     check_bench_variant();
     return tu_finish("test_cli_render_gpu");
 #else
