@@ -58,6 +58,10 @@ static int stats_of(VkDevice dev, VkPipelineLayout layout, const char *path)
     VkPipeline pipe;
     VkResult r;
     uint32_t nexec = 0, e;
+    if (!get_props || !get_stats) {
+        free(code);
+        return fail("pipeline executable entry points", VK_ERROR_EXTENSION_NOT_PRESENT);
+    }
     if (!code) {
         fprintf(stderr, "vk_shader_stats: cannot read SPIR-V %s\n", path);
         return 1;
@@ -83,7 +87,6 @@ static int stats_of(VkDevice dev, VkPipelineLayout layout, const char *path)
     memset(&pinfo, 0, sizeof pinfo);
     pinfo.sType = VK_STRUCTURE_TYPE_PIPELINE_INFO_KHR;
     pinfo.pipeline = pipe;
-    if (!get_props || !get_stats) return fail("pipeline executable entry points", VK_ERROR_EXTENSION_NOT_PRESENT);
     get_props(dev, &pinfo, &nexec, NULL);
     for (e = 0; e < nexec; e++) {
         VkPipelineExecutableInfoKHR ei;

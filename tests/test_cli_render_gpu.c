@@ -283,6 +283,15 @@ static void check_bench_defines(void)
     CHECK(cli_status(22, args) == 1); /* the same without --gpu */
 }
 
+/* The first `max` "hits" values of a bench JSON, in row order; returns how many were found. */
+static int json_hits(const char *text, unsigned long long *hits, int max)
+{
+    const char *p = text;
+    int n = 0;
+    while (n < max && (p = strstr(p, "\"hits\": ")) != NULL) hits[n++] = strtoull(p += 9, NULL, 10);
+    return n;
+}
+
 /* bench --gpu with the baselines: the three structures take turns, and each GPU row holds its
  * own frames (frames x pixels primary rays) and the same hits (same cells, same cameras);
  * --warmup-seconds is recorded, and refused out of range. */
@@ -293,12 +302,11 @@ static void check_bench_turns(void)
                           "--json", NULL, "--gpu"};
     char *text = bench_json(20, args, 18, "bench_turns.json");
     if (text) {
-        const char *p = text;
         unsigned long long hits[6];
-        int n = 0, i;
+        int n, i;
         CHECK(strstr(text, "\"warmup_seconds\": 0.05,") != NULL);
         CHECK_MSG(count(text, "\"device\": \"gpu\"") == 6 && count(text, "\"primary_rays\": 768,") == 6, "%.400s", text);
-        while (n < 6 && (p = strstr(p, "\"hits\": ")) != NULL) hits[n++] = strtoull(p += 9, NULL, 10);
+        n = json_hits(text, hits, 6);
         CHECK(n == 6);
         /* rows: ours orbit, ours random, svdag32 orbit, ... */
         for (i = 2; i < n; i++) CHECK_MSG(hits[i] == hits[i % 2], "row %d: %llu hits, not %llu", i, hits[i], hits[i % 2]);
@@ -318,11 +326,10 @@ static void check_bench_two_scenes(void)
                           "--json", NULL, "--gpu"};
     char *text = bench_json(19, args, 17, "bench_two_scenes.json");
     if (text) {
-        const char *p = text;
         unsigned long long hits[6];
-        int n = 0, i;
+        int n, i;
         CHECK_MSG(count(text, "\"device\": \"gpu\"") == 6, "%.400s", text);
-        while (n < 6 && (p = strstr(p, "\"hits\": ")) != NULL) hits[n++] = strtoull(p += 9, NULL, 10);
+        n = json_hits(text, hits, 6);
         CHECK(n == 6);
         /* rows: menger ours, svdag32, thesis, then the sphere's */
         for (i = 0; i < n; i++) CHECK_MSG(hits[i] == hits[i / 3 * 3], "row %d: %llu hits, not %llu", i, hits[i], hits[i / 3 * 3]);
