@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # One call of the device tool (bench/device_prepare.sh filled .devbench): the driver's shader
 # statistics, then side-by-side benches on the card, saved after each into $OUT/r.tgz:
-#   vk.tsv        vk_shader_stats of ours, SVDAG32, thesis and every device_variants.txt set
-#   v<i>.csv      ours against variant i (--variant: both shaders take turns), thesis models
-#   a.csv         ours, SVDAG32 and thesis on the thesis models
+#   vk.tsv        vk_shader_stats of ours (generic), SVDAG32, thesis and the vk/both sets of
+#                 device_variants.txt
+#   v<i>.csv      ours against bench/both variant i (--variant: both shaders take turns)
+#   a.csv         ours (specialised per blob), SVDAG32 and thesis on the thesis models
 #   b.csv         the same on the default and the --read-cost 8 blobs of those models
+#   c.csv         ours and SVDAG32 on sphere 1024 and terrain 2048 (no thesis DAC)
 cd "$(dirname "$0")"
 for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
 export LD_LIBRARY_PATH=$PWD/lib MESA_SHADER_CACHE_DIR=/tmp/mc
-R=/tmp/res; mkdir -p $R
+R=/tmp/res; rm -rf $R; mkdir -p $R
 save() { (cd $R && tar czf "$OUT/r.tgz" .); }
 nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv > $R/card.txt 2>&1; cat $R/card.txt
 vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err; }
@@ -16,14 +18,22 @@ vk || { export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.j
 cat $R/vk.err; grep -i "regist\|spill\|local\|instr" $R/vk.tsv | head -40; save
 B="--gpu --cpu none --size 1920x1080 --warmup 3 --paths orbit --rays primary"
 q() { grep -v "Mrays/s$" | grep -iv "^scene\\|gltimer" | tail -4; date +%T; }
-i=0
-while read -r name defs; do
-  case $name in ''|'#'*) continue;; esac
-  i=$((i+1)); echo "== variant $i $name $defs" | tee -a $R/variants.txt
-  timeout 60 ./dacvox bench T/*.vox $B --frames 5 --no-baseline $(for d in ${defs//,/ }; do echo --variant $d; done) \
-    --csv $R/v$i.csv 2>&1 | q
+variant() { # I NAME SWITCHES
+  local args
+  if [ "$3" = generic ]; then args=--variant-generic; else args=$(for d in ${3//,/ }; do echo --variant $d; done); fi
+  echo "== variant $1 $2 $3" | tee -a $R/variants.txt
+  timeout 60 ./dacvox bench T/*.vox $B --frames 5 --no-baseline $args --csv $R/v$1.csv 2>&1 | q
   save
-  if [ $i = 3 ]; then timeout ${LIMIT_A:-150} ./dacvox bench T/*.vox $B --frames 8 --csv $R/a.csv 2>&1 | q; save; fi
+}
+i=0
+while read -r name where defs; do
+  case $name in ''|'#'*) continue;; esac
+  [ "$where" = vk ] && continue
+  i=$((i+1)); variant $i "$name" "$defs"
+  if [ $i = 1 ]; then
+    timeout ${LIMIT_A:-150} ./dacvox bench T/*.vox $B --frames 8 --csv $R/a.csv 2>&1 | q; save
+    timeout ${LIMIT_B:-100} ./dacvox bench R/*.dacvox $B --frames 4 --csv $R/b.csv 2>&1 | q; save
+  fi
 done < variants.txt
-timeout ${LIMIT_B:-100} ./dacvox bench R/*.dacvox $B --frames 4 --csv $R/b.csv 2>&1 | q; save
+timeout ${LIMIT_C:-120} ./dacvox bench gen:sphere:1024 gen:terrain:2048 $B --frames 8 --csv $R/c.csv 2>&1 | q; save
 ls $R

@@ -26,6 +26,6 @@ for m in "$d"/T/*.vox; do
 done
 cc -std=c99 -O2 -Wall -o "$d/vk_shader_stats" "$root/bench/vk_shader_stats.c" -lvulkan
 rm -rf "$d/vk"
-"$root/bench/vk_shader_stats.sh" "$d/vk" $(awk '$1 !~ /^#/ && NF == 2 {print $1 "=" $2}' "$root/bench/device_variants.txt") >/dev/null
+"$root/bench/vk_shader_stats.sh" "$d/vk" $(awk '$1 !~ /^#/ && NF == 3 && $2 != "bench" {print $1 "=" $3}' "$root/bench/device_variants.txt") >/dev/null
 rm -f "$d"/vk/*.comp "$d"/vk/*.log "$d"/vk/main.glsl
 du -sh "$d"

@@ -32,6 +32,15 @@
  *   DACVOX_THESIS         trace the 2024 thesis's DAC layout (one DAC over the thesis word array,
  *                         in a header: dv_thesis_trace_build, baseline.h) the same way (benchmarks).
  *
+ * Specialisation, optional (dacvox_blob_glsl_defines writes the three lines for a blob): a shader
+ * compiled for what a blob uses leaves the rest of the code out, and traces faster (on llvmpipe
+ * 1.3x-2x; glsl/README.md). A blob that needs more than the shader was compiled for is an empty
+ * scene to it: every query misses, lookups answer 0.
+ *   DACVOX_LEAF_KIND n    the blob's leaf kind: 0 geometry 2^3 with inline masks, 1 geometry 2^3,
+ *                         2 geometry 4^3, 3 colour 2^3, 4 colour 4^3
+ *   DACVOX_DAC_LEVELS n   1..8: the most DAC levels any inner level's pointers use (1: plain arrays)
+ *   DACVOX_UNIQUE_CHILDREN 0 or 1: whether any inner level has unique children
+ *
  * Without DACVOX_BOUNDS_CHECK the blob must have passed dacvox_blob_validate
  * (dacvox_blob_read_file does it): then every read stays inside it and every loop is bounded.
  */
@@ -121,6 +130,34 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #define DVT_NODE_IN_REGISTERS
 #endif
 /* DVT_EXP_* switches below are measurement experiments, off unless defined: glsl/README.md. */
+
+/* Specialisation (top of the file): DVT_DAC_MAX DAC levels at most; DVT_NO_UNIQUE when no level
+ * has unique children. The readers test these as constants. */
+#if defined(DACVOX_LEAF_KIND) || defined(DACVOX_DAC_LEVELS) || defined(DACVOX_UNIQUE_CHILDREN)
+#if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS)
+#error "dacvox.glsl: DACVOX_LEAF_KIND, DACVOX_DAC_LEVELS and DACVOX_UNIQUE_CHILDREN specialise the blob's readers only"
+#endif
+#define DVT_SPECIALIZED
+#endif
+#if defined(DACVOX_LEAF_KIND) && (DACVOX_LEAF_KIND < 0 || DACVOX_LEAF_KIND > 4)
+#error "dacvox.glsl: DACVOX_LEAF_KIND is 0..4"
+#endif
+#ifdef DACVOX_DAC_LEVELS
+#if DACVOX_DAC_LEVELS < 1 || DACVOX_DAC_LEVELS > 8
+#error "dacvox.glsl: DACVOX_DAC_LEVELS is 1..8"
+#endif
+#define DVT_DAC_MAX DVT_U(DACVOX_DAC_LEVELS)
+#else
+#define DVT_DAC_MAX 8u
+#endif
+#ifdef DACVOX_UNIQUE_CHILDREN
+#if DACVOX_UNIQUE_CHILDREN != 0 && DACVOX_UNIQUE_CHILDREN != 1
+#error "dacvox.glsl: DACVOX_UNIQUE_CHILDREN is 0 or 1"
+#endif
+#if DACVOX_UNIQUE_CHILDREN == 0
+#define DVT_NO_UNIQUE
+#endif
+#endif
 
 /* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1): the per-ray stack depth. */
 #define DVT_MAX_INNER 20u
@@ -523,6 +560,40 @@ DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
     return 0u;
 }
 
+#ifdef DVT_SPECIALIZED
+/* 1 when a blob of this leaf kind and side, with `inner` directory records, uses only what the
+ * shader was specialised for (a scan of the records: per query, before any traversal state). */
+DVT_FN dvt_uint dvt_specialization_fits(DVT_BUF_PARAM dvt_uint kind, dvt_uint leaf_log2, dvt_uint inner)
+{
+#ifdef DACVOX_LEAF_KIND
+    if (kind != DVT_U(DACVOX_LEAF_KIND) || leaf_log2 != (kind == DVT_LEAF_GEOM4 || kind == DVT_LEAF_COLOR4 ? 2u : 1u))
+        return 0u;
+#else
+    DVT_UNUSED(kind);
+    DVT_UNUSED(leaf_log2);
+#endif
+#if defined(DVT_NO_UNIQUE) || (defined(DACVOX_DAC_LEVELS) && DACVOX_DAC_LEVELS < 8)
+    {
+        dvt_uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS);
+        dvt_uint words = DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
+        for (dvt_uint k = 0u; k < DVT_CHECK_INNER(inner); k++) {
+#ifdef DVT_NO_UNIQUE
+            if (DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE) != 0u) return 0u;
+#endif
+#if defined(DACVOX_DAC_LEVELS) && DACVOX_DAC_LEVELS < 8
+            if (dvt_dac_width(DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_LO), DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_HI), DVT_DAC_MAX) != 0u)
+                return 0u;
+#endif
+            rec = rec + words;
+        }
+    }
+#else
+    DVT_UNUSED(inner);
+#endif
+    return 1u;
+}
+#endif
+
 /* Value i of a level's DAC of shared children (libdacvox/dac.h: 128-entry blocks
  * [Q0][C0][Q1][C1][R][C2][Q2][C3][Q3] on every level but the last, a packed array on the last). */
 DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
@@ -535,15 +606,15 @@ DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
     dvt_uint p = i;
     dvt_uint level_base = base;
     dvt_uint b = dvt_dac_width(wlo, whi, 0u);
-    if (dvt_dac_width(wlo, whi, 1u) == 0u) {
+    if (DVT_DAC_MAX == 1u || dvt_dac_width(wlo, whi, 1u) == 0u) {
         /* one level (a plain array, or none when every value is 0): one packed field, without
          * the loop (most levels are plain; CPU: 8% fewer instructions) */
         dvt_uint e0 = i & 31u;
         if (b == 0u) return 0u;
         return dvt_read_field(DVT_BUF_ARG base + (i >> 5) * b + ((e0 * b) >> 5), (e0 * b) & 31u, b);
     }
-    for (dvt_uint l = 0u; l < 8u && b != 0u; l++) {
-        dvt_uint next_b = dvt_dac_width(wlo, whi, l + 1u);
+    for (dvt_uint l = 0u; l < DVT_DAC_MAX && b != 0u; l++) {
+        dvt_uint next_b = l + 1u < DVT_DAC_MAX ? dvt_dac_width(wlo, whi, l + 1u) : 0u;
         dvt_uint e = p & 31u; /* entry within its quarter */
         if (l > 0u) level_base = base + DVT_DAC_LEVEL_OFFSET(lv, l);
         if (next_b == 0u) {
@@ -743,6 +814,13 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.inner = DVT_READ_HDR(DV_BLOB_HDR_INNER_LEVELS);
     s.leaf_log2 = (flags & DV_BLOB_FLAG_LEAF_LOG2_MASK) >> DV_BLOB_FLAG_LEAF_LOG2_SHIFT;
     s.kind = dvt_kind_of(flags);
+#ifdef DVT_SPECIALIZED
+    if (dvt_specialization_fits(DVT_BUF_ARG s.kind, s.leaf_log2, s.inner) == 0u) s.inner = 0u;
+#endif
+#ifdef DACVOX_LEAF_KIND /* constants from here on (equal to the header's when the blob fits) */
+    s.kind = DVT_U(DACVOX_LEAF_KIND);
+    s.leaf_log2 = s.kind == DVT_LEAF_GEOM4 || s.kind == DVT_LEAF_COLOR4 ? 2u : 1u;
+#endif
     s.leaves = DVT_READ_HDR(DV_BLOB_HDR_LEAVES_OFFSET);
     s.root = 0u;
     s.org = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_ORIGIN);
@@ -776,11 +854,13 @@ DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
     r.mask = (n.mask & 0xFFu) | DVT_NODE_READY;
     r.a = dvt_rank_base(DVT_BUF_ARG lv.rank, n.a, n.b, j);
     r.b = 0u;
+#ifndef DVT_NO_UNIQUE
     if (lv.unique != 0u) {
         dvt_uint w = DVT_READ(lv.urank + n.a);
         r.mask = r.mask | (((w >> (8u * j)) & 0xFFu) << 8);
         r.b = dvt_rank_base(DVT_BUF_ARG lv.urank, n.a, w, j);
     }
+#endif
     return r;
 }
 
@@ -795,6 +875,9 @@ DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
 DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 {
     dvt_uint below = (1u << c) - 1u;
+#ifdef DVT_NO_UNIQUE
+    return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below));
+#else
     dvt_uint umask = (n.mask >> 8) & 0xFFu;
     dvt_uint urank = n.b + DVT_POPCOUNT8(umask & below);
 #ifdef DVT_EXP_CHILD_SELECT
@@ -806,6 +889,7 @@ DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 #else
     if (((umask >> c) & 1u) != 0u) return lv.first_unique + urank;
     return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below) - urank);
+#endif
 #endif
 }
 

@@ -151,10 +151,10 @@ static void check_select(void)
         }
     for (k = 0; k < 2; k++) {
         view(&s[k], 30.0, &cam[k]);
-        CHECK_STATUS(cli_render_gpu(&s[k], which[k], NULL, &cam[k], NULL, alone[k], NULL), DACVOX_OK);
+        CHECK_STATUS(cli_render_gpu(&s[k], which[k], NULL, 0, &cam[k], NULL, alone[k], NULL), DACVOX_OK);
     }
     CHECK(memcmp(alone[0], alone[1], sizeof alone[0]) != 0); /* else the test proves nothing */
-    CHECK_STATUS(cli_gpu_open(&gpu, NULL, NULL), DACVOX_OK);
+    CHECK_STATUS(cli_gpu_open(&gpu, NULL, 0, NULL), DACVOX_OK);
     if (!gpu) goto out;
     for (k = 0; k < 2; k++) CHECK_STATUS(cli_gpu_upload(gpu, &s[k], which[k], NULL), DACVOX_OK);
     memset(&e, 0, sizeof e);
@@ -203,7 +203,7 @@ static void check_defines(void)
             CHECK(cli_gpu_add_define(d, "DACVOX_BUFFER_WORDS=no_such_uniform"));
             CHECK(cli_gpu_add_define(d, "DACVOX_BOUNDS_CHECK"));
         }
-        if (cli_gpu_open(&gpu, d, &e) != DACVOX_OK) {
+        if (cli_gpu_open(&gpu, d, 0, &e) != DACVOX_OK) {
             CHECK_MSG(0, "cli_gpu_open with switches: %s", e.message);
             break;
         }
@@ -389,7 +389,7 @@ int main(void)
     dacvox_error e;
     const char *corpus = tu_corpus_dir();
     check_add_define();
-    if (cli_gpu_open(&gpu, NULL, &e) != DACVOX_OK) return tu_skip("test_cli_render_gpu", e.message);
+    if (cli_gpu_open(&gpu, NULL, 0, &e) != DACVOX_OK) return tu_skip("test_cli_render_gpu", e.message);
     printf("GPU: %s\n", cli_gpu_renderer(gpu));
     compare_scene(gpu, "gen:menger:3");
     compare_scene(gpu, "gen:terrain:64:5");

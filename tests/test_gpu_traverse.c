@@ -6,7 +6,10 @@
  * several blob layouts, with the level descriptors read from the blob and from shared memory
  * (DACVOX_SHARED_LEVELS), the SVDAG32 baseline (DACVOX_SVDAG32), the thesis DAC baseline
  * (DACVOX_THESIS: every ray's hit equal to the CPU thesis mode's), any-hit queries and point
- * lookups. Skips (77) only when no OpenGL 4.3 context can be created at all. */
+ * lookups. Every blob is also traced by a shader specialised for it (dacvox_blob_glsl_defines),
+ * and must be an empty scene to shaders specialised for less than it uses (another leaf kind,
+ * fewer DAC levels, no unique children). Skips (77) only when no OpenGL 4.3 context can be
+ * created at all. */
 #include "dacvox/traverse.h"
 #include "harness.h"
 #include "test_traverse_ref.h"
@@ -21,22 +24,40 @@ int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (n
 
 #define RAYS 10000
 
-enum { BLOB, BLOB_SHARED, BLOB_EXP, SVDAG32, THESIS, PROGRAMS };
-static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob", "blob, shared-memory levels",
-                                                    "blob, experimental switches", "svdag32", "thesis DAC"};
+enum { BLOB, BLOB_SHARED, BLOB_EXP, BLOB_SPEC, SVDAG32, THESIS, PROGRAMS };
+static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",    "blob, shared-memory levels", "blob, experimental switches",
+                                                    "blob, specialised", "svdag32", "thesis DAC"};
 /* BLOB_EXP: every DVT_EXP_* switch of glsl/dacvox.glsl at once (docs/PERFORMANCE.md: each is
  * timed alone on a card by bench/device_ab.sh; here each must give the CPU's answers) */
 static const char *const PROGRAM_DEFINES[PROGRAMS] = {
     "", "#define DACVOX_SHARED_LEVELS 1\n",
     "#define DVT_EXP_SPECIALIZE 1\n#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n#define DVT_EXP_REC_CONST 1\n"
     "#define DVT_EXP_C2_BYTES 1\n#define DVT_EXP_FIELD2 1\n#define DVT_EXP_CHILD_SELECT 1\n",
-    "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n"};
+    NULL /* BLOB_SPEC: per blob, spec_program */, "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n"};
+
+/* Specialised programs, compiled once per set of defines. */
+#define SPEC_CACHE 24
 
 typedef struct gpu_state {
     dacvox_gpu *gpu;
-    dacvox_gpu_program *program[PROGRAMS];
-    uint64_t rays, bit_equal_t, hits;
+    dacvox_gpu_program *program[PROGRAMS]; /* [BLOB_SPEC]: the blob's, set before each compare */
+    char spec_defines[SPEC_CACHE][DACVOX_GLSL_DEFINES_SIZE];
+    dacvox_gpu_program *spec[SPEC_CACHE];
+    int specs;
+    uint64_t rays, bit_equal_t, hits, mismatch_rays;
 } gpu_state;
+
+static dacvox_gpu_program *spec_program(gpu_state *g, const char *defines)
+{
+    int i;
+    for (i = 0; i < g->specs; i++)
+        if (!strcmp(g->spec_defines[i], defines)) return g->spec[i];
+    CHECK(g->specs < SPEC_CACHE);
+    if (g->specs == SPEC_CACHE) return NULL;
+    strcpy(g->spec_defines[g->specs], defines);
+    g->spec[g->specs] = tg_program(g->gpu, defines, defines);
+    return g->spec[g->specs++];
+}
 
 static int gpu_run(gpu_state *g, int p, const uint32_t *words, size_t num_words, const uint32_t *queries, size_t n,
                    uint32_t kind, uint32_t *out)
@@ -145,6 +166,56 @@ done:
     free(flags);
 }
 
+/* Shaders specialised for less than the blob uses (each of the three lines of spec changed so
+ * that the blob no longer fits): every first hit, any hit and lookup must miss. */
+static void mismatches(gpu_state *g, const char *scene, const char *layout, const char *spec, const uint32_t *words,
+                       size_t num_words, const dacvox_ray *rays, const int32_t *cells, size_t num_cells)
+{
+    unsigned kind, dac, unique, m;
+    uint32_t *q = (uint32_t *)calloc((RAYS > num_cells ? RAYS : num_cells) * QUERY_WORDS, 4);
+    uint32_t *ans = (uint32_t *)calloc((RAYS > num_cells ? RAYS : num_cells) * ANSWER_WORDS, 4);
+    size_t i;
+    int a;
+    CHECK(sscanf(spec, "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u",
+                 &kind, &dac, &unique) == 3);
+    CHECK(q && ans);
+    if (!q || !ans) goto done;
+    for (m = 0; m < 3; m++) {
+        char wrong[DACVOX_GLSL_DEFINES_SIZE];
+        dacvox_gpu_program *p;
+        size_t hits = 0, any = 0, found = 0;
+        if ((m == 1 && dac < 2) || (m == 2 && !unique)) continue; /* nothing less to compile for */
+        snprintf(wrong, sizeof wrong,
+                 "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n",
+                 m == 0 ? (kind + 1) % 5 : kind, m == 1 ? dac - 1 : dac, m == 2 ? 0u : unique);
+        p = spec_program(g, wrong);
+        if (!p) continue;
+        for (i = 0; i < RAYS; i++) {
+            for (a = 0; a < 3; a++) {
+                q[QUERY_WORDS * i + a] = tg_float_bits(rays[i].origin[a]);
+                q[QUERY_WORDS * i + 3 + a] = tg_float_bits(rays[i].dir[a]);
+            }
+            q[QUERY_WORDS * i + 6] = tg_float_bits(rays[i].t_max);
+        }
+        CHECK(tg_run(g->gpu, p, words, num_words, q, RAYS, 0, ans));
+        for (i = 0; i < RAYS; i++) hits += ans[ANSWER_WORDS * i] != 0;
+        CHECK(tg_run(g->gpu, p, words, num_words, q, RAYS, 1, ans));
+        for (i = 0; i < RAYS; i++) any += ans[ANSWER_WORDS * i] != 0;
+        for (i = 0; i < num_cells; i++)
+            for (a = 0; a < 3; a++) q[QUERY_WORDS * i + a] = (uint32_t)cells[3 * i + a];
+        CHECK(tg_run(g->gpu, p, words, num_words, q, num_cells, 2, ans));
+        for (i = 0; i < num_cells; i++) found += ans[ANSWER_WORDS * i] != 0;
+        CHECK_MSG(hits == 0 && any == 0 && found == 0,
+                  "%s / %s: a shader specialised for less (%s) answered %lu first hits, %lu any hits, %lu lookups",
+                  scene, layout, m == 0 ? "another leaf kind" : m == 1 ? "fewer DAC levels" : "no unique children",
+                  (unsigned long)hits, (unsigned long)any, (unsigned long)found);
+        g->mismatch_rays += RAYS;
+    }
+done:
+    free(q);
+    free(ans);
+}
+
 /* The layouts traced on the GPU (a subset of TT_VARIANTS, llvmpipe being slow). */
 static const tt_variant LAYOUTS[] = {
     {"colour 2^3", 0, 2, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
@@ -205,6 +276,7 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         dacvox_dag *dag = tt_build_dag(name, v, n, lo->geometry, lo->leaf_side);
         dacvox_blob_options o;
         dacvox_traversal trav;
+        char spec[DACVOX_GLSL_DEFINES_SIZE];
         uint32_t *words = NULL;
         size_t num = 0;
         target t;
@@ -220,7 +292,9 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         dacvox_dag_destroy(dag);
         if (!words) continue;
         CHECK_STATUS(dacvox_traversal_init(&trav, words, num, NULL), DACVOX_OK);
-        for (p = BLOB; p <= BLOB_EXP; p++) {
+        CHECK_STATUS(dacvox_blob_glsl_defines(words, num, spec, sizeof spec, NULL), DACVOX_OK);
+        g->program[BLOB_SPEC] = spec_program(g, spec);
+        for (p = BLOB; p <= BLOB_SPEC; p++) {
             if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
             memset(&t, 0, sizeof t);
             t.scene = name;
@@ -231,6 +305,7 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
             t.tr = &trav;
             compare(g, &t, rays, RAYS, cells, num_cells);
         }
+        if (li < 2 || all) mismatches(g, name, lo->name, spec, words, num, rays, cells, num_cells);
         dacvox_free(NULL, words);
     }
     {
@@ -321,7 +396,8 @@ int main(void)
     CHECK_STATUS(st, DACVOX_OK);
     if (st != DACVOX_OK) return tu_finish("test_gpu_traverse");
     printf("GPU: %s\n", dacvox_gpu_describe(g.gpu));
-    for (p = 0; p < PROGRAMS; p++) g.program[p] = tg_program(g.gpu, PROGRAM_NAMES[p], PROGRAM_DEFINES[p]);
+    for (p = 0; p < PROGRAMS; p++)
+        if (PROGRAM_DEFINES[p]) g.program[p] = tg_program(g.gpu, PROGRAM_NAMES[p], PROGRAM_DEFINES[p]);
     if (tu_failures == 0) {
         generated(&g, DACVOX_GEN_MENGER, 0, 3, 1, 1);
         generated(&g, DACVOX_GEN_SPHERE, 21, 0, 2, 1);
@@ -339,8 +415,12 @@ int main(void)
         }
         printf("%llu rays, %llu hits; t bit-equal on %llu of them\n", (unsigned long long)g.rays,
                (unsigned long long)g.hits, (unsigned long long)g.bit_equal_t);
+        printf("%d specialised shaders; %llu rays through shaders specialised for less: all missed\n", g.specs,
+               (unsigned long long)g.mismatch_rays);
     }
-    for (p = 0; p < PROGRAMS; p++) dacvox_gpu_program_destroy(g.program[p]);
+    for (p = 0; p < PROGRAMS; p++)
+        if (p != BLOB_SPEC) dacvox_gpu_program_destroy(g.program[p]);
+    for (p = 0; p < g.specs; p++) dacvox_gpu_program_destroy(g.spec[p]);
     dacvox_gpu_destroy(g.gpu);
     return tu_finish("test_gpu_traverse");
 }

@@ -177,6 +177,17 @@ typedef struct dacvox_blob_stats {
 DACVOX_API dacvox_status dacvox_blob_get_stats(const uint32_t *words, size_t num_words, dacvox_blob_stats *stats,
                                            dacvox_error *err);
 
+/* The GLSL specialisation of a blob (glsl/README.md, "Specialising the shader"): writes into
+ * text the NUL-terminated #define lines of DACVOX_LEAF_KIND, DACVOX_DAC_LEVELS and
+ * DACVOX_UNIQUE_CHILDREN for what this blob uses. Put them before glsl/dacvox.glsl: the shader
+ * then leaves out the code for leaf kinds, DAC depths and unique children the blob does not
+ * have, and traces faster; blobs that need more are empty scenes to it. Validates the blob
+ * first (its status and *err on failure); BUFFER_TOO_SMALL when the lines do not fit capacity
+ * bytes (DACVOX_GLSL_DEFINES_SIZE always suffices). text is "" on any failure. */
+#define DACVOX_GLSL_DEFINES_SIZE 128
+DACVOX_API dacvox_status dacvox_blob_glsl_defines(const uint32_t *words, size_t num_words, char *text,
+                                                  size_t capacity, dacvox_error *err);
+
 /* The palette of a blob that passed dacvox_blob_validate: palette[c] = colour of index c for
  * every stored entry, {0, 0, 0, 0} for the others. A blob stores entries 0 up to the highest
  * colour index its cells hold (so every lookup or traced colour has its entry; a geometry-only

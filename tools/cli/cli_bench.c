@@ -37,7 +37,10 @@ typedef struct bench_args {
     int thread_counts;
     int gpu, baseline;
     char defines[CLI_GPU_DEFINES_SIZE]; /* --define: switches of our blob's GPU shader */
-    char variant[CLI_GPU_DEFINES_SIZE]; /* --variant: those of CLI_VARIANT's (empty: none traced) */
+    char variant[CLI_GPU_DEFINES_SIZE]; /* --variant: those of CLI_VARIANT's */
+    int generic;            /* --generic: our blob's shader not specialised for each blob */
+    int variant_generic;    /* --variant-generic: nor the variant's */
+    int have_variant;       /* a variant is traced: --variant or --variant-generic */
     unsigned long long seed;
     double distance;        /* scale of every path's camera distance (BENCH_DISTANCE by default) */
     const char *csv, *json;
@@ -206,6 +209,8 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
                 return cli_fail(ctx, "bench: %s takes NAME or NAME=VALUE (letters, digits, '_', '.')", s);
             i++;
         } else if (!strcmp(s, "--gpu")) a->gpu = 1;
+        else if (!strcmp(s, "--generic")) a->generic = 1;
+        else if (!strcmp(s, "--variant-generic")) a->variant_generic = 1;
         else if (!strcmp(s, "--no-baseline")) a->baseline = 0;
         else if (!strcmp(s, "--geometry-only")) a->req.geometry_only = 1;
         else if (!strcmp(s, "--include-hidden")) a->req.include_hidden = 1;
@@ -216,7 +221,9 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     }
     if (!a->scene_count) return cli_fail(ctx, "bench: no scene given (FILE.vox, FILE.dacvox or gen:KIND:N)");
     if (a->defines[0] && !a->gpu) return cli_fail(ctx, "bench: --define needs --gpu");
-    if (a->variant[0] && !a->gpu) return cli_fail(ctx, "bench: --variant needs --gpu");
+    a->have_variant = a->variant[0] || a->variant_generic;
+    if (a->have_variant && !a->gpu) return cli_fail(ctx, "bench: --variant needs --gpu");
+    if (a->generic && !a->gpu) return cli_fail(ctx, "bench: --generic needs --gpu");
     if (!a->thread_counts && !a->gpu) return cli_fail(ctx, "bench: nothing to run (--cpu none and no --gpu)");
 #if !defined(DACVOX_CLI_GPU)
     if (a->gpu) return cli_fail(ctx, "bench: --gpu: this dacvox was built without GPU support");
@@ -319,6 +326,19 @@ static void json_defines(text *t, const char *key, const char *d)
     text_printf(t, "],");
 }
 
+/* "bench: SCENE: our blob's shader for DACVOX_LEAF_KIND 3, ..." from the specialisation lines. */
+static void print_specialization(cli_ctx *ctx, const char *scene, const char *spec)
+{
+    fprintf(ctx->err, "bench: %s: our blob's shader for", scene);
+    while (*spec) {
+        const char *end = strchr(spec, '\n');
+        if (!end || end - spec < 8) break;
+        fprintf(ctx->err, " %.*s", (int)(end - spec - 8), spec + 8);
+        spec = end + 1;
+    }
+    fprintf(ctx->err, "\n");
+}
+
 static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *rows, size_t n)
 {
     size_t i;
@@ -351,6 +371,8 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
                     a->distance);
         json_defines(&t, "gpu_defines", a->defines);
         json_defines(&t, "gpu_variant", a->variant);
+        text_printf(&t, "\n \"gpu_generic\": %s, \"gpu_variant_generic\": %s,", a->generic ? "true" : "false",
+                    a->variant_generic ? "true" : "false");
         text_printf(&t, "\n \"rows\": [");
         for (i = 0; i < n; i++) {
             const bench_row *r = &rows[i];
@@ -593,8 +615,8 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
 #if defined(DACVOX_CLI_GPU)
     if (a.gpu) {
         dacvox_error e;
-        dacvox_status st = cli_gpu_open(&gpu, a.defines, &e);
-        if (st == DACVOX_OK) st = cli_gpu_set_variant(gpu, a.variant, &e);
+        dacvox_status st = cli_gpu_open(&gpu, a.defines, a.generic, &e);
+        if (st == DACVOX_OK) st = cli_gpu_set_variant(gpu, a.variant, a.variant_generic, &e);
         if (st != DACVOX_OK) {
             cli_gpu_close(gpu);
             free(rgba);
@@ -603,6 +625,8 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
         fprintf(ctx->err, "bench: GPU: %s\n", cli_gpu_renderer(gpu));
         if (a.defines[0]) fprintf(ctx->err, "bench: our blob's shader with:\n%s", a.defines);
         if (a.variant[0]) fprintf(ctx->err, "bench: the variant's shader (our blob) with:\n%s", a.variant);
+        if (a.generic) fprintf(ctx->err, "bench: our blob's shader generic (not specialised per blob)\n");
+        if (a.variant_generic) fprintf(ctx->err, "bench: the variant's shader generic (not specialised per blob)\n");
     }
 #endif
     for (i = 0; i < a.scene_count; i++) {
@@ -615,7 +639,7 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
             int on_gpu = 0;
             if ((w == CLI_SVDAG32 || w == CLI_THESIS) && !a.baseline) continue;
             if (w == CLI_THESIS && !s.have_thesis) continue; /* too large: the load printed a note */
-            if (w == CLI_VARIANT && !a.variant[0]) continue;
+            if (w == CLI_VARIANT && !a.have_variant) continue;
 #if defined(DACVOX_CLI_GPU)
             if (gpu) {
                 dacvox_error e;
@@ -631,6 +655,7 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
             failed = bench_structure(ctx, &a, &s, (cli_structure)w, on_gpu, rgba, &rows, &n, &cap, gpu_rows);
         }
 #if defined(DACVOX_CLI_GPU)
+        if (!failed && gpu && !a.generic) print_specialization(ctx, a.scenes[i], cli_gpu_specialization(gpu, CLI_OURS));
         if (!failed && gpu) failed = bench_gpu(ctx, &a, &s, gpu, rows, gpu_rows);
         if (gpu) cli_gpu_unload(gpu); /* no structure of this scene stays on the card */
 #endif

@@ -225,7 +225,25 @@ static void encoding_text(FILE *f, const dacvox_blob_level_stats *l, int json)
     fputs(l->dac_levels ? ")" : "0)", f);
 }
 
-static void print_json(FILE *o, const char *path, const dacvox_blob_stats *st)
+/* The "#define NAME VALUE" lines of dacvox_blob_glsl_defines as "NAME VALUE" items, joined by
+ * sep, each between quote characters (JSON) or not. */
+static void print_defines(FILE *o, const char *defines, const char *sep, const char *quote, const char *colon)
+{
+    const char *d = defines;
+    int first = 1;
+    while (*d) {
+        const char *end = strchr(d, '\n'), *space;
+        if (!end || strncmp(d, "#define ", 8) != 0) break;
+        space = memchr(d + 8, ' ', (size_t)(end - d - 8));
+        if (!space) break;
+        fprintf(o, "%s%s%.*s%s%s%.*s", first ? "" : sep, quote, (int)(space - d - 8), d + 8, quote, colon,
+                (int)(end - space - 1), space + 1);
+        first = 0;
+        d = end + 1;
+    }
+}
+
+static void print_json(FILE *o, const char *path, const dacvox_blob_stats *st, const char *defines)
 {
     uint32_t k, i;
     fputs("{\"format\": \"dacvox\", \"file\": ", o);
@@ -274,10 +292,12 @@ static void print_json(FILE *o, const char *path, const dacvox_blob_stats *st)
     LEVEL_ARRAY("masks_rank_by_level", st->level[k].masks_rank_bytes);
     LEVEL_ARRAY("pointers_by_level", st->level[k].pointer_bytes);
 #undef LEVEL_ARRAY
-    fprintf(o, "}, \"bits_per_voxel\": %.4f}\n", st->bits_per_voxel);
+    fprintf(o, "}, \"bits_per_voxel\": %.4f, \"glsl_defines\": {", st->bits_per_voxel);
+    print_defines(o, defines, ", ", "\"", ": ");
+    fputs("}}\n", o);
 }
 
-static void print_text(FILE *o, const char *path, const dacvox_blob_stats *st)
+static void print_text(FILE *o, const char *path, const dacvox_blob_stats *st, const char *defines)
 {
     uint32_t k;
     fprintf(o, "file:             %s\n", path);
@@ -319,6 +339,9 @@ static void print_text(FILE *o, const char *path, const dacvox_blob_stats *st)
     fprintf(o, "  materials       %llu\n", (unsigned long long)st->bytes_materials);
     fprintf(o, "  padding         %llu\n", (unsigned long long)st->bytes_padding);
     fprintf(o, "bits per voxel:   %.4f\n", st->bits_per_voxel);
+    fputs("glsl defines:     ", o);
+    print_defines(o, defines, ", ", "", " ");
+    fputc('\n', o);
 }
 
 int cli_blob_info(cli_ctx *ctx, int argc, char **argv)
@@ -328,6 +351,7 @@ int cli_blob_info(cli_ctx *ctx, int argc, char **argv)
     uint32_t *w = NULL;
     size_t n = 0;
     dacvox_blob_stats st;
+    char defines[DACVOX_GLSL_DEFINES_SIZE];
     dacvox_error e;
     dacvox_status s;
     for (i = 1; i < argc; i++) {
@@ -339,9 +363,10 @@ int cli_blob_info(cli_ctx *ctx, int argc, char **argv)
     if (!path) return cli_fail(ctx, "info: missing input file");
     if (read_blob(ctx, path, &w, &n)) return 1;
     s = dacvox_blob_get_stats(w, n, &st, &e);
+    if (s == DACVOX_OK) s = dacvox_blob_glsl_defines(w, n, defines, sizeof defines, &e);
     if (s == DACVOX_OK) {
-        if (json) print_json(ctx->out, path, &st);
-        else print_text(ctx->out, path, &st);
+        if (json) print_json(ctx->out, path, &st, defines);
+        else print_text(ctx->out, path, &st, defines);
     }
     dacvox_free(NULL, w);
     return s == DACVOX_OK ? 0 : cli_fail_status(ctx, path, s, &e);

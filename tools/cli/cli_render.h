@@ -86,10 +86,15 @@ int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec);
 typedef struct cli_gpu cli_gpu;
 
 /* defines (may be NULL): cli_gpu_add_define's lines, put before the include in our blob's
- * shader only (the baselines' shaders are compiled as always). */
-dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, dacvox_error *err);
-/* The switches (cli_gpu_add_define's lines) of the CLI_VARIANT shader; before its upload. */
-dacvox_status cli_gpu_set_variant(cli_gpu *gpu, const char *defines, dacvox_error *err);
+ * shader only (the baselines' shaders are compiled as always). Our blob's shader is compiled
+ * for each blob's specialisation (dacvox_blob_glsl_defines) at its upload, unless generic. */
+dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, int generic, dacvox_error *err);
+/* The switches (cli_gpu_add_define's lines) of the CLI_VARIANT shader, and whether it is left
+ * unspecialised (generic); before its upload. */
+dacvox_status cli_gpu_set_variant(cli_gpu *gpu, const char *defines, int generic, dacvox_error *err);
+/* The specialisation lines our blob's (or the variant's) shader was last compiled with ("" when
+ * generic or not yet uploaded). */
+const char *cli_gpu_specialization(const cli_gpu *gpu, cli_structure which);
 /* The GL renderer and version strings, for reports. */
 const char *cli_gpu_renderer(const cli_gpu *gpu);
 /* Uploads the scene's blob (CLI_OURS, CLI_VARIANT), its SVDAG32 or its thesis DAC and selects
@@ -116,7 +121,8 @@ void cli_gpu_close(cli_gpu *gpu); /* NULL is a no-op */
 #endif
 
 /* One image on the GPU (open, upload, frame, close). Without GPU support: UNSUPPORTED. */
-dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, const dacvox_camera *cam,
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, int generic,
+                             const dacvox_camera *cam,
                              const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err);
 
 /* ---- parsing helpers (cli_render.c) ---- */

@@ -129,6 +129,10 @@ static const char *const SHADER_MAIN =
 struct cli_gpu {
     dacvox_gpu *gpu;
     dacvox_gpu_program *program[CLI_STRUCTURES]; /* per cli_structure, compiled on first use */
+    /* our blob's and the variant's: the specialisation their program has (dacvox_blob_glsl_defines),
+     * compiled again when a blob needs another; generic[]: never specialised */
+    char spec[CLI_STRUCTURES][DACVOX_GLSL_DEFINES_SIZE];
+    int generic[CLI_STRUCTURES];
     /* per cli_structure: its words and palette, kept while others are uploaded (bench alternates) */
     dacvox_gpu_buffer *scene[CLI_STRUCTURES], *palette[CLI_STRUCTURES];
     dacvox_gpu_buffer *image;
@@ -152,7 +156,7 @@ static dacvox_status gpu_fail(dacvox_error *err, dacvox_status st, const char *m
     return st;
 }
 
-dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, dacvox_error *err)
+dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, int generic, dacvox_error *err)
 {
     cli_gpu *g = (cli_gpu *)calloc(1, sizeof *g);
     dacvox_status st;
@@ -165,6 +169,7 @@ dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, dacvox_error *err
         }
         strcpy(g->defines, defines);
     }
+    g->generic[CLI_OURS] = generic;
     st = dacvox_gpu_create(NULL, &g->gpu, err);
     if (st != DACVOX_OK) {
         free(g);
@@ -177,32 +182,43 @@ dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, dacvox_error *err
 
 const char *cli_gpu_renderer(const cli_gpu *gpu) { return gpu->describe; }
 
-dacvox_status cli_gpu_set_variant(cli_gpu *g, const char *defines, dacvox_error *err)
+dacvox_status cli_gpu_set_variant(cli_gpu *g, const char *defines, int generic, dacvox_error *err)
 {
     if (strlen(defines) >= sizeof g->variant)
         return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "shader defines too long");
     strcpy(g->variant, defines);
+    g->generic[CLI_VARIANT] = generic;
     dacvox_gpu_program_destroy(g->program[CLI_VARIANT]); /* compiled again on its next upload */
     g->program[CLI_VARIANT] = NULL;
     return DACVOX_OK;
 }
 
+const char *cli_gpu_specialization(const cli_gpu *g, cli_structure which) { return g->spec[which]; }
+
 /* Our blob's program gets the caller's switches (e.g. --define DACVOX_SHARED_LEVELS copies the
  * per-level descriptors into shared memory per work group, which ran 1.3x to 2.4x slower on an
- * H200 than reading them from the blob: docs/PERFORMANCE.md). */
-static dacvox_status program_for(cli_gpu *g, cli_structure which, dacvox_error *err)
+ * H200 than reading them from the blob: docs/PERFORMANCE.md) and spec, the blob's specialisation
+ * ("" for the baselines and generic shaders); compiled again when spec changes. */
+static dacvox_status program_for(cli_gpu *g, cli_structure which, const char *spec, dacvox_error *err)
 {
     const char *defines = which == CLI_SVDAG32 ? "#define DACVOX_SVDAG32 1\n"
                           : which == CLI_THESIS  ? "#define DACVOX_THESIS 1\n"
                           : which == CLI_VARIANT ? g->variant
                                                  : g->defines;
-    const char *sources[4];
-    if (g->program[which]) return DACVOX_OK;
+    const char *sources[5];
+    dacvox_status st;
+    if (g->program[which] && !strcmp(g->spec[which], spec)) return DACVOX_OK;
+    dacvox_gpu_program_destroy(g->program[which]);
+    g->program[which] = NULL;
+    g->spec[which][0] = '\0';
     sources[0] = SHADER_HEAD;
     sources[1] = defines;
-    sources[2] = dacvox_gpu_glsl_source();
-    sources[3] = SHADER_MAIN;
-    return dacvox_gpu_program_create(g->gpu, sources, 4, &g->program[which], NULL, 0, err);
+    sources[2] = spec;
+    sources[3] = dacvox_gpu_glsl_source();
+    sources[4] = SHADER_MAIN;
+    st = dacvox_gpu_program_create(g->gpu, sources, 5, &g->program[which], NULL, 0, err);
+    if (st == DACVOX_OK) strcpy(g->spec[which], spec);
+    return st;
 }
 
 dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which, dacvox_error *err)
@@ -211,7 +227,11 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
     uint32_t pal[256];
     const uint32_t *words;
     size_t n, i;
-    dacvox_status st = program_for(g, which, err);
+    char spec[DACVOX_GLSL_DEFINES_SIZE] = "";
+    dacvox_status st = DACVOX_OK;
+    if ((which == CLI_OURS || which == CLI_VARIANT) && !g->generic[which])
+        st = dacvox_blob_glsl_defines(s->words, s->num_words, spec, sizeof spec, err);
+    if (st == DACVOX_OK) st = program_for(g, which, spec, err);
     if (st != DACVOX_OK) return st;
     if (which == CLI_SVDAG32) {
         if (!s->have_svdag32) return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no SVDAG32 baseline was built");
@@ -368,11 +388,12 @@ void cli_gpu_close(cli_gpu *g)
     free(g);
 }
 
-dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, const dacvox_camera *cam,
-                             const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err)
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, int generic,
+                             const dacvox_camera *cam, const dacvox_render_options *opt, uint8_t *rgba,
+                             dacvox_error *err)
 {
     cli_gpu *g = NULL;
-    dacvox_status st = cli_gpu_open(&g, defines, err);
+    dacvox_status st = cli_gpu_open(&g, defines, generic, err);
     if (st == DACVOX_OK) st = cli_gpu_upload(g, s, which, err);
     if (st == DACVOX_OK) st = cli_gpu_frame(g, cam, opt, NULL, rgba, NULL, err);
     cli_gpu_close(g);
@@ -381,12 +402,14 @@ dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char
 
 #else
 
-dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, const dacvox_camera *cam,
-                             const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err)
+dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, int generic,
+                             const dacvox_camera *cam, const dacvox_render_options *opt, uint8_t *rgba,
+                             dacvox_error *err)
 {
     (void)s;
     (void)which;
     (void)defines;
+    (void)generic;
     (void)cam;
     (void)opt;
     (void)rgba;

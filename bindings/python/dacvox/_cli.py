@@ -96,6 +96,7 @@ def info_text(path: str, st: Dict[str, Any]) -> str:
     for key in ("leaves", "palette", "materials", "padding"):
         lines.append("  %-15s %d" % (key, b[key]))
     lines.append("bits per voxel:   %.4f" % st["bits_per_voxel"])
+    lines.append("glsl defines:     " + ", ".join("%s %d" % kv for kv in st["glsl_defines"].items()))
     return "\n".join(lines) + "\n"
 
 

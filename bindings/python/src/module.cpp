@@ -901,6 +901,20 @@ py::array blob_render(const Blob &b, uint32_t width, uint32_t height, py::handle
 
 // ---- stats: the keys and values of `dacvox info --json`, in its order ----------------------
 
+// The #define lines that specialise glsl/dacvox.glsl for this blob (dacvox_blob_glsl_defines).
+std::string blob_glsl_defines(const Blob &b)
+{
+    char text[DACVOX_GLSL_DEFINES_SIZE];
+    dacvox_error e;
+    dacvox_status s;
+    {
+        py::gil_scoped_release nogil;
+        s = dacvox_blob_glsl_defines(b.words(), b.num_words(), text, sizeof text, &e);
+    }
+    check(s, e);
+    return text;
+}
+
 py::dict blob_stats(const Blob &b)
 {
     dacvox_blob_stats st = b.raw_stats();
@@ -954,6 +968,14 @@ py::dict blob_stats(const Blob &b)
     bytes["pointers_by_level"] = per_level([](const dacvox_blob_level_stats &l) { return l.pointer_bytes; });
     d["bytes"] = bytes;
     d["bits_per_voxel"] = st.bits_per_voxel;
+    py::dict defines; // the "#define NAME VALUE" lines of blob_glsl_defines, in order
+    std::string text = blob_glsl_defines(b);
+    for (size_t at = 0, end; (end = text.find('\n', at)) != std::string::npos; at = end + 1) {
+        std::string line = text.substr(at + 8, end - at - 8); // after "#define "
+        size_t space = line.find(' ');
+        defines[py::str(line.substr(0, space))] = std::stoul(line.substr(space + 1));
+    }
+    d["glsl_defines"] = defines;
     return d;
 }
 
@@ -1065,6 +1087,8 @@ PYBIND11_MODULE(_dacvox, m)
              py::arg("background") = py::none(), py::arg("threads") = 0,
              "Renders an (H, W, 3) uint8 image; without eye/target the camera orbits the scene.")
         .def("stats", &blob_stats, "The figures of `dacvox info --json` as a dict (same keys, no 'file').")
+        .def("glsl_defines", &blob_glsl_defines,
+             "The #define lines that specialise glsl/dacvox.glsl for this blob (put them before the include).")
         .def_property_readonly("palette", [](const Blob &b) {
             py::array_t<uint8_t> a({py::ssize_t{256}, py::ssize_t{4}});
             std::memcpy(a.mutable_data(), b.palette().data(), 256 * 4);

@@ -80,3 +80,13 @@ def test_info_of_a_vox(tmp_path):
     out = json.loads(pym("info", "--json", path).stdout)
     assert out["format"] == "vox" and out["voxels"] == 400 and out["bbox_max"] == [8, 8, 8]
     assert np.array_equal(dacvox.read_vox(path).voxels, dacvox.generate("menger", level=2).voxels)
+
+
+@pytest.mark.parametrize("options,kind", [({}, 3), ({"leaf": 4}, 4), ({"geometry_only": True, "leaf": 4}, 2)])
+def test_glsl_defines(options, kind):
+    blob = dacvox.build(dacvox.generate("terrain", size=40), **options)
+    defines = blob.stats()["glsl_defines"]
+    assert list(defines) == ["DACVOX_LEAF_KIND", "DACVOX_DAC_LEVELS", "DACVOX_UNIQUE_CHILDREN"]
+    assert defines["DACVOX_LEAF_KIND"] == kind
+    assert 1 <= defines["DACVOX_DAC_LEVELS"] <= 8 and defines["DACVOX_UNIQUE_CHILDREN"] in (0, 1)
+    assert blob.glsl_defines() == "".join("#define %s %d\n" % kv for kv in defines.items())
