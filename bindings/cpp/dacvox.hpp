@@ -197,6 +197,14 @@ public:
         check(dacvox_blob_get_stats(words_, count_, &st, &e), e);
         return st;
     }
+    // The #define lines that specialise glsl/dacvox.glsl for this blob (before the include).
+    std::string glsl_defines() const
+    {
+        dacvox_error e{};
+        char text[DACVOX_GLSL_DEFINES_SIZE];
+        check(dacvox_blob_glsl_defines(words_, count_, text, sizeof text, &e), e);
+        return text;
+    }
     // palette[c] for c = 0..255 (the blob's entries, zeros above them or without a palette).
     void palette(dacvox_rgba out[256]) const noexcept { dacvox_blob_get_palette(words_, out); }
     std::uint32_t lookup(std::int32_t x, std::int32_t y, std::int32_t z) const noexcept

@@ -133,16 +133,18 @@ static char *read_text(const char *path)
     return text;
 }
 
-static GLuint compile_program(const char *include_text)
+/* defines: dacvox_blob_glsl_defines' lines, which specialise the include for this blob. */
+static GLuint compile_program(const char *defines, const char *include_text)
 {
-    const char *sources[3];
+    const char *sources[4];
     GLuint shader = gl.CreateShader(GL_COMPUTE_SHADER), program;
     GLint ok = 0;
     char log[2048];
     sources[0] = SHADER_HEAD;
-    sources[1] = include_text;
-    sources[2] = SHADER_MAIN;
-    gl.ShaderSource(shader, 3, sources, NULL);
+    sources[1] = defines;
+    sources[2] = include_text;
+    sources[3] = SHADER_MAIN;
+    gl.ShaderSource(shader, 4, sources, NULL);
     gl.CompileShader(shader);
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
@@ -188,6 +190,7 @@ int main(int argc, char **argv)
     float light[3], len;
     const char *glsl_path = getenv("DACVOX_GLSL") ? getenv("DACVOX_GLSL") : DACVOX_GLSL_FILE;
     char *include_text;
+    char defines[DACVOX_GLSL_DEFINES_SIZE];
     GLuint program, image;
     png_image png;
 
@@ -207,6 +210,8 @@ int main(int argc, char **argv)
                             &err) != DACVOX_OK ||
         dacvox_camera_frame(&cam, &frame, &err) != DACVOX_OK || dacvox_traversal_init(&traversal, words, num_words, &err) != DACVOX_OK)
         return fail("camera", &err);
+    /* The shader leaves out what this blob does not use (glsl/README.md, "Specialising"). */
+    if (dacvox_blob_glsl_defines(words, num_words, defines, sizeof defines, &err) != DACVOX_OK) return fail("defines", &err);
     /* The colours dacvox_render uses (grey for a geometry-only blob), packed r | g << 8 | b << 16. */
     dacvox_tracer_blob(&tracer, &traversal);
     for (i = 0; i < 256; i++)
@@ -230,7 +235,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "dacvox_headless: cannot read %s\n", glsl_path);
         return 1;
     }
-    if (!(program = compile_program(include_text))) return 1;
+    if (!(program = compile_program(defines, include_text))) return 1;
     free(include_text);
     upload(0, words, num_words * sizeof *words, GL_STATIC_DRAW);
     image = upload(1, NULL, (size_t)cam.width * cam.height * 4u, GL_STREAM_READ);

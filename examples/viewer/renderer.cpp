@@ -26,9 +26,6 @@ uint shade(uint rgb, uint shift, float k) {
     return uint(clamp(v, 0.0, 255.0));
 }
 void main() {
-#ifdef DACVOX_SHARED_LEVELS
-    dacvox_load_levels(); // has a barrier: every invocation calls it before any returns
-#endif
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, imageSize(target)))) return;
     precise vec3 dir = (dir00 + float(p.x) * du) + float(p.y) * dv;
@@ -98,28 +95,31 @@ static GLuint link(std::initializer_list<GLuint> shaders)
     return p;
 }
 
-renderer::renderer(const std::string &glsl_path)
+// A trace program with these defines before the include, its constant uniforms set.
+GLuint renderer::trace_program(const char *defines) const
 {
-    std::string include = read_text(glsl_path);
-    // Ours keeps the per-level descriptors in shared memory (read once per work group).
-    trace_[0] = link({compile(GL_COMPUTE_SHADER, {TRACE_HEAD, "#define DACVOX_SHARED_LEVELS 1\n", include.c_str(), TRACE_MAIN})});
-    trace_[1] = link({compile(GL_COMPUTE_SHADER, {TRACE_HEAD, "#define DACVOX_SVDAG32 1\n", include.c_str(), TRACE_MAIN})});
+    GLuint p = link({compile(GL_COMPUTE_SHADER, {TRACE_HEAD, defines, include_.c_str(), TRACE_MAIN})});
+    dacvox_render_options o;
+    dacvox_render_options_defaults(&o);
+    float len = std::sqrt(o.light_dir[0] * o.light_dir[0] + o.light_dir[1] * o.light_dir[1] + o.light_dir[2] * o.light_dir[2]);
+    float light[3] = {o.light_dir[0] / len, o.light_dir[1] / len, o.light_dir[2] / len};
+    glProgramUniform3fv(p, glGetUniformLocation(p, "light"), 1, light);
+    glProgramUniform1f(p, glGetUniformLocation(p, "ambient"), o.ambient);
+    glProgramUniform1ui(p, glGetUniformLocation(p, "background"),
+                        GLuint(o.background.r) | GLuint(o.background.g) << 8 | GLuint(o.background.b) << 16);
+    return p;
+}
+
+renderer::renderer(const std::string &glsl_path) : include_(read_text(glsl_path))
+{
+    // Ours is compiled at upload, specialised for the blob; this generic one stands until then.
+    trace_[0] = trace_program("");
+    trace_[1] = trace_program("#define DACVOX_SVDAG32 1\n");
     display_ = link({compile(GL_VERTEX_SHADER, {DISPLAY_VS}), compile(GL_FRAGMENT_SHADER, {DISPLAY_FS})});
     glGenVertexArrays(1, &vao_);
     glGenQueries(1, &query_);
     glGenBuffers(2, scene_);
     glGenBuffers(2, palette_);
-
-    dacvox_render_options o;
-    dacvox_render_options_defaults(&o);
-    float len = std::sqrt(o.light_dir[0] * o.light_dir[0] + o.light_dir[1] * o.light_dir[1] + o.light_dir[2] * o.light_dir[2]);
-    float light[3] = {o.light_dir[0] / len, o.light_dir[1] / len, o.light_dir[2] / len};
-    for (GLuint p : trace_) {
-        glProgramUniform3fv(p, glGetUniformLocation(p, "light"), 1, light);
-        glProgramUniform1f(p, glGetUniformLocation(p, "ambient"), o.ambient);
-        glProgramUniform1ui(p, glGetUniformLocation(p, "background"),
-                            GLuint(o.background.r) | GLuint(o.background.g) << 8 | GLuint(o.background.b) << 16);
-    }
 }
 
 renderer::~renderer()
@@ -136,6 +136,14 @@ renderer::~renderer()
 
 void renderer::upload(const loaded_scene &s)
 {
+    // Our program leaves out what this blob does not use (glsl/README.md, "Specialising").
+    std::string spec = s.blob->glsl_defines();
+    if (spec != spec_) {
+        GLuint p = trace_program(spec.c_str());
+        glDeleteProgram(trace_[0]);
+        trace_[0] = p;
+        spec_ = spec;
+    }
     // The blob goes into the buffer exactly as it is in the file.
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, scene_[0]);
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(s.blob->bytes()), s.blob->data(), GL_STATIC_DRAW);

@@ -16,8 +16,8 @@ enum class structure { ours = 0, svdag32 = 1 };
 
 class renderer {
 public:
-    // Compiles the programs (the include read from glsl_path); throws std::runtime_error with
-    // the driver's log.
+    // Compiles the programs (the include read from glsl_path; ours again at each upload of a blob
+    // that needs another specialisation); throws std::runtime_error with the driver's log.
     explicit renderer(const std::string &glsl_path);
     ~renderer();
     renderer(const renderer &) = delete;
@@ -33,6 +33,8 @@ public:
 
 private:
     void resize(std::uint32_t w, std::uint32_t h);
+    GLuint trace_program(const char *defines) const;
+    std::string include_, spec_; // the GLSL include; the specialisation trace_[0] was compiled for
     GLuint trace_[2] = {0, 0}, display_ = 0, vao_ = 0, texture_ = 0, query_ = 0;
     GLuint scene_[2] = {0, 0}, palette_[2] = {0, 0};
     bool have_[2] = {false, false}, query_pending_ = false;
