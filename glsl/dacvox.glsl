@@ -159,6 +159,7 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #endif
 #endif
 
+
 /* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1): the per-ray stack depth. */
 #define DVT_MAX_INNER 20u
 /* Words per inner level in the level descriptor table (DVT_LEVEL). */
@@ -247,7 +248,9 @@ DVT_TYPEDEF(dvt_scene)
  * it leaves through empty children only).
  *   blob, fetched: a = the offset of its mask's word in the level's rank directory, b = that
  *                  word (mask bits 17..18: the mask's byte in it, dvt_rank_base);
- *   blob, ready:   a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask;
+ *   blob, ready:   a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask
+ *                  (a shader specialised for no unique children readies every node when it is
+ *                  fetched, and its stack holds two words per node);
  *   SVDAG32:       a = the node's word, ready at once;
  *   thesis:        a = the node's word index in the thesis array (its header is DAC value a),
  *                  ready at once. */
@@ -841,6 +844,13 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
     n.b = DVT_READ(lv.rank + word);
     n.mask = ((n.b >> (8u * j)) & 0xFFu) | (j << DVT_NODE_BYTE_SHIFT);
     n.a = word;
+#ifdef DVT_NO_UNIQUE
+    /* without unique children a ready node is two words (mask, rank base): ready it now, so the
+     * stack needs no third word (llvmpipe: 1.02x-1.15x faster than readying it lazily) */
+    n.a = dvt_rank_base(DVT_BUF_ARG lv.rank, word, n.b, j);
+    n.mask = (n.mask & 0xFFu) | DVT_NODE_READY;
+    n.b = 0u;
+#endif
     return n;
 }
 
@@ -849,19 +859,23 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
  * the unique-mask directory has the same layout, so the node's word and byte are the same). */
 DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
 {
+#ifdef DVT_NO_UNIQUE /* dvt_fetch_node readied it */
+    DVT_UNUSED(buf);
+    DVT_UNUSED(lv);
+    return n;
+#else
     dvt_node r;
     dvt_uint j = (n.mask >> DVT_NODE_BYTE_SHIFT) & 3u;
     r.mask = (n.mask & 0xFFu) | DVT_NODE_READY;
     r.a = dvt_rank_base(DVT_BUF_ARG lv.rank, n.a, n.b, j);
     r.b = 0u;
-#ifndef DVT_NO_UNIQUE
     if (lv.unique != 0u) {
         dvt_uint w = DVT_READ(lv.urank + n.a);
         r.mask = r.mask | (((w >> (8u * j)) & 0xFFu) << 8);
         r.b = dvt_rank_base(DVT_BUF_ARG lv.urank, n.a, w, j);
     }
-#endif
     return r;
+#endif
 }
 
 DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
@@ -1082,7 +1096,9 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
     dvt_uint stack_mask[DVT_MAX_INNER];
     dvt_uint stack_a[DVT_MAX_INNER];
 #ifndef DACVOX_SVDAG32
+#ifndef DVT_NO_UNIQUE
     dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
+#endif
 #endif
 #ifdef DVT_EXP_MASK_REG
     dvt_uint cur_mask;
@@ -1142,7 +1158,9 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
 #endif
     stack_a[0] = n.a;
 #ifndef DACVOX_SVDAG32
+#ifndef DVT_NO_UNIQUE
     stack_b[0] = n.b;
+#endif
 #endif
     f.lo = 0u;
     f.hi = 0u;
@@ -1208,12 +1226,17 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
 #ifndef DVT_NODE_IN_REGISTERS
                 n.mask = stack_mask[dp];
                 n.a = stack_a[dp];
+#ifdef DVT_NO_UNIQUE
+                n.b = 0u;
+#else
                 n.b = stack_b[dp];
+#endif
 #endif
                 /* read again at every descent, not kept from the last: a descriptor carried
                  * across steps costs registers, and our blob traced 1.2x slower on an H100 with it
                  * (docs/PERFORMANCE.md); its words are the same for every ray, so cached */
                 lv = dvt_level_get(DVT_BUF_ARG dp);
+#ifndef DVT_NO_UNIQUE /* else every node is ready when fetched */
                 if ((n.mask & DVT_NODE_READY) == 0u) {
                     n = dvt_ready_node(DVT_BUF_ARG lv, n);
                     stack_mask[dp] = n.mask;
@@ -1222,6 +1245,7 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
                     stack_b[dp] = n.b;
 #endif
                 }
+#endif
                 v = dvt_child(DVT_BUF_ARG lv, n, co);
                 if (h > s.leaf_log2) { /* the child is an inner node too */
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
@@ -1231,7 +1255,7 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
                     cur_mask = n.mask;
 #endif
                     stack_a[dp + 1u] = n.a;
-#ifndef DACVOX_SVDAG32
+#if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
                     stack_b[dp + 1u] = n.b;
 #endif
                 } else {

@@ -44,6 +44,7 @@ typedef struct gpu_state {
     char spec_defines[SPEC_CACHE][DACVOX_GLSL_DEFINES_SIZE];
     dacvox_gpu_program *spec[SPEC_CACHE];
     int specs;
+    int saw_deep_dac, saw_unique, saw_no_unique; /* among the specialised shaders that traced */
     uint64_t rays, bit_equal_t, hits, mismatch_rays;
 } gpu_state;
 
@@ -221,7 +222,7 @@ static const tt_variant LAYOUTS[] = {
     {"colour 2^3", 0, 2, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
     {"geometry 2^3", 1, 2, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
     {"colour 2^3 dac+unique", 0, 2, 0, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO},
-    {"colour 4^3 plain", 0, 4, 1, 0, DACVOX_BLOB_NEVER, DACVOX_BLOB_AUTO},
+    {"colour 4^3 plain", 0, 4, 1, 0, DACVOX_BLOB_NEVER, DACVOX_BLOB_AUTO}, /* specialised: no unique children */
     {"geometry 2^3 table", 1, 2, 0, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_NEVER},
     {"geometry 4^3", 1, 4, 0, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
 };
@@ -294,6 +295,9 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         CHECK_STATUS(dacvox_traversal_init(&trav, words, num, NULL), DACVOX_OK);
         CHECK_STATUS(dacvox_blob_glsl_defines(words, num, spec, sizeof spec, NULL), DACVOX_OK);
         g->program[BLOB_SPEC] = spec_program(g, spec);
+        g->saw_deep_dac |= strstr(spec, "DACVOX_DAC_LEVELS 1\n") == NULL;
+        g->saw_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 1\n") != NULL;
+        g->saw_no_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 0\n") != NULL;
         for (p = BLOB; p <= BLOB_SPEC; p++) {
             if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
             memset(&t, 0, sizeof t);
@@ -417,6 +421,8 @@ int main(void)
                (unsigned long long)g.hits, (unsigned long long)g.bit_equal_t);
         printf("%d specialised shaders; %llu rays through shaders specialised for less: all missed\n", g.specs,
                (unsigned long long)g.mismatch_rays);
+        CHECK_MSG(g.saw_deep_dac && g.saw_unique && g.saw_no_unique,
+                  "the specialised shaders must include a DAC deeper than 1 and both unique settings");
     }
     for (p = 0; p < PROGRAMS; p++)
         if (p != BLOB_SPEC) dacvox_gpu_program_destroy(g.program[p]);
