@@ -5,7 +5,7 @@
 #                 device_variants.txt
 #   v<i>.csv      ours against bench/both variant i (--variant: both shaders take turns)
 #   a.csv         ours (specialised per blob), SVDAG32 and thesis on the thesis models
-#   b.csv         the same on the default and the --read-cost 8 blobs of those models
+#   b.csv         the same on the default, --read-cost 1 and --read-cost 8 blobs of those models
 #   c.csv         ours and SVDAG32 on sphere 1024 and terrain 2048 (no thesis DAC)
 cd "$(dirname "$0")"
 for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
@@ -32,7 +32,7 @@ while read -r name where defs; do
   i=$((i+1)); variant $i "$name" "$defs"
   if [ $i = 1 ]; then
     timeout ${LIMIT_A:-150} ./dacvox bench T/*.vox $B --frames 8 --csv $R/a.csv 2>&1 | q; save
-    timeout ${LIMIT_B:-100} ./dacvox bench R/*.dacvox $B --frames 4 --csv $R/b.csv 2>&1 | q; save
+    timeout ${LIMIT_B:-150} ./dacvox bench R/*.dacvox $B --frames 4 --csv $R/b.csv 2>&1 | q; save
   fi
 done < variants.txt
 timeout ${LIMIT_C:-120} ./dacvox bench gen:sphere:1024 gen:terrain:2048 $B --frames 8 --csv $R/c.csv 2>&1 | q; save
