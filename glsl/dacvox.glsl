@@ -225,7 +225,6 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #define DVT_LEAF_GEOM4 2u    /* geometry 4^3, 64-bit masks (also SVDAG32) */
 #define DVT_LEAF_COLOR2 3u   /* colour 2^3, 8 palette bytes */
 #define DVT_LEAF_COLOR4 4u   /* colour 4^3, 64 palette bytes */
-#define DVT_LEAF_ANY 5u      /* dvt_trace_leaves: the blob's, read from its header */
 
 /* ==================================== types ===================================== */
 /* What the traversal needs from the header, read once per query. */
@@ -1079,7 +1078,7 @@ DVT_FN dvt_hit dvt_no_hit(void)
  * one is left through the plane crossed first, popping while that plane is also the parent's
  * far plane. Positions are integers, so no epsilon and no restart from the root; the stack
  * holds each inner node on the path (mask, rank bases), the leaf lives in registers. */
-DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only, dvt_uint kind)
+DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only)
 {
     dvt_hit r = dvt_no_hit();
     dvt_scene s = dvt_read_scene(DVT_BUF_ONLY_ARG);
@@ -1107,10 +1106,6 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
 
     DVT_CHECK_SCENE(s);
     if (s.inner == 0u) return r;
-    if (kind != DVT_LEAF_ANY) { /* a constant: the compiler drops the other kinds' code */
-        s.kind = kind;
-        s.leaf_log2 = kind == DVT_LEAF_GEOM4 || kind == DVT_LEAF_COLOR4 ? 2u : 1u;
-    }
     /* crossings at t = +inf (still axes, overflow) never happen; a NaN t_max is no limit */
     t_lim = t_max < DVT_FLT_MAX ? t_max : DVT_FLT_MAX;
     if (dvt_finite(o.x) == 0u || dvt_finite(o.y) == 0u || dvt_finite(o.z) == 0u || dvt_finite(d.x) == 0u ||
@@ -1312,20 +1307,6 @@ DVT_FN dvt_hit dvt_trace_leaves(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_ma
         }
     }
     return r;
-}
-
-DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_uint occlusion_only)
-{
-#if defined(DVT_EXP_SPECIALIZE) && !defined(DACVOX_SVDAG32) && !defined(DACVOX_THESIS)
-    dvt_uint kind = dvt_kind_of(DVT_READ_HDR(DV_BLOB_HDR_FLAGS));
-    if (kind == DVT_LEAF_COLOR2) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_COLOR2);
-    if (kind == DVT_LEAF_INLINE) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_INLINE);
-    if (kind == DVT_LEAF_GEOM2) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_GEOM2);
-    if (kind == DVT_LEAF_GEOM4) return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_GEOM4);
-    return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_COLOR4);
-#else
-    return dvt_trace_leaves(DVT_BUF_ARG o, d, t_max, occlusion_only, DVT_LEAF_ANY);
-#endif
 }
 
 /* Palette index of world cell `cell` (0 = empty or outside the box; 1 for any solid cell of a

@@ -31,7 +31,7 @@ static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",    "blob, shared-mem
  * timed alone on a card by bench/device_ab.sh; here each must give the CPU's answers) */
 static const char *const PROGRAM_DEFINES[PROGRAMS] = {
     "", "#define DACVOX_SHARED_LEVELS 1\n",
-    "#define DVT_EXP_SPECIALIZE 1\n#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n#define DVT_EXP_REC_CONST 1\n"
+    "#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n#define DVT_EXP_REC_CONST 1\n"
     "#define DVT_EXP_C2_BYTES 1\n#define DVT_EXP_FIELD2 1\n#define DVT_EXP_CHILD_SELECT 1\n",
     NULL /* BLOB_SPEC: per blob, spec_program */, "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n"};
 
