@@ -241,18 +241,15 @@ struct dvt_scene {
 };
 DVT_TYPEDEF(dvt_scene)
 
-/* An inner node: its child mask (bits 0..7), and the two numbers its children are found from.
- * It is read in two steps: dvt_fetch_node reads what the occupancy tests need, dvt_ready_node
- * the rest, only once the ray enters one of its children (up to a third of the nodes a ray visits
- * it leaves through empty children only).
- *   blob, fetched: a = the offset of its mask's word in the level's rank directory, b = that
- *                  word (mask bits 17..18: the mask's byte in it, dvt_rank_base);
- *   blob, ready:   a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask
- *                  (a shader specialised for no unique children readies every node when it is
- *                  fetched, and its stack holds two words per node);
- *   SVDAG32:       a = the node's word, ready at once;
- *   thesis:        a = the node's word index in the thesis array (its header is DAC value a),
- *                  ready at once. */
+/* An inner node: its child mask (bits 0..7), and the two numbers its children are found from,
+ * all read when the node is fetched.
+ *   blob:    a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask (a
+ *            shader specialised for no unique children keeps two words per node on its stack);
+ *   SVDAG32: a = the node's word;
+ *   thesis:  a = the node's word index in the thesis array (its header is DAC value a).
+ * (Until the fifth session a blob node was fetched in two steps, the rank bases only when a ray
+ * entered a child: readying it at once is 1.03x fewer CPU instructions and faster on llvmpipe,
+ * docs/PERFORMANCE.md.) */
 struct dvt_node {
     dvt_uint mask;
     dvt_uint a;
@@ -260,8 +257,6 @@ struct dvt_node {
 };
 DVT_TYPEDEF(dvt_node)
 
-#define DVT_NODE_READY 0x10000u /* in dvt_node.mask: a and b are the ready numbers */
-#define DVT_NODE_BYTE_SHIFT 17u /* blob, fetched: mask bits 17..18 = the mask's byte in word a */
 
 /* A leaf in registers: occupancy bits (lo, hi: cell x + s*y + s*s*z, s = 2 or 4) and, for
  * colour 2^3 leaves, the 8 palette bytes (c0, c1); for colour 4^3 leaves c0 is the leaf index. */
@@ -691,16 +686,9 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
     DVT_UNUSED(lv);
-    n.mask = (DVT_READ(v) & 0xFFu) | DVT_NODE_READY;
+    n.mask = DVT_READ(v) & 0xFFu;
     n.a = v;
     n.b = 0u;
-    return n;
-}
-
-DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
-{
-    DVT_UNUSED(buf);
-    DVT_UNUSED(lv);
     return n;
 }
 
@@ -748,16 +736,9 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
 DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
-    n.mask = (dvt_dac_get(DVT_BUF_ARG lv, v) & 0xFFu) | DVT_NODE_READY;
+    n.mask = dvt_dac_get(DVT_BUF_ARG lv, v) & 0xFFu;
     n.a = v;
     n.b = 0u;
-    return n;
-}
-
-DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
-{
-    DVT_UNUSED(buf);
-    DVT_UNUSED(lv);
     return n;
 }
 
@@ -831,7 +812,10 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     return s;
 }
 
-/* Node v of its level, for the occupancy tests: its rank-directory mask word (one read). */
+/* Node v of its level: its child mask from the rank directory (one read), its rank base from
+ * the group's anchor (one read, the same 64-byte line) and, where the level has unique
+ * children, its unique mask and base (two more: the unique-mask directory has the same layout,
+ * so the node's word and byte are the same). */
 DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
 {
     dvt_node n;
@@ -840,41 +824,18 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
     dvt_uint q = slot / 3u;
     dvt_uint word = group * 16u + 1u + q;
     dvt_uint j = slot - 3u * q;
-    n.b = DVT_READ(lv.rank + word);
-    n.mask = ((n.b >> (8u * j)) & 0xFFu) | (j << DVT_NODE_BYTE_SHIFT);
-    n.a = word;
-#ifdef DVT_NO_UNIQUE
-    /* without unique children a ready node is two words (mask, rank base): ready it now, so the
-     * stack needs no third word (llvmpipe: 1.02x-1.15x faster than readying it lazily) */
-    n.a = dvt_rank_base(DVT_BUF_ARG lv.rank, word, n.b, j);
-    n.mask = (n.mask & 0xFFu) | DVT_NODE_READY;
+    dvt_uint w = DVT_READ(lv.rank + word);
+    n.mask = (w >> (8u * j)) & 0xFFu;
+    n.a = dvt_rank_base(DVT_BUF_ARG lv.rank, word, w, j);
     n.b = 0u;
-#endif
-    return n;
-}
-
-/* The rest, before a child is entered: the rank base from the group's anchor (one read, the
- * mask word's line) and, where the level has unique children, the unique mask and base (two:
- * the unique-mask directory has the same layout, so the node's word and byte are the same). */
-DVT_FN dvt_node dvt_ready_node(DVT_BUF_PARAM dvt_level lv, dvt_node n)
-{
-#ifdef DVT_NO_UNIQUE /* dvt_fetch_node readied it */
-    DVT_UNUSED(buf);
-    DVT_UNUSED(lv);
-    return n;
-#else
-    dvt_node r;
-    dvt_uint j = (n.mask >> DVT_NODE_BYTE_SHIFT) & 3u;
-    r.mask = (n.mask & 0xFFu) | DVT_NODE_READY;
-    r.a = dvt_rank_base(DVT_BUF_ARG lv.rank, n.a, n.b, j);
-    r.b = 0u;
+#ifndef DVT_NO_UNIQUE
     if (lv.unique != 0u) {
-        dvt_uint w = DVT_READ(lv.urank + n.a);
-        r.mask = r.mask | (((w >> (8u * j)) & 0xFFu) << 8);
-        r.b = dvt_rank_base(DVT_BUF_ARG lv.urank, n.a, w, j);
+        dvt_uint uw = DVT_READ(lv.urank + word);
+        n.mask = n.mask | (((uw >> (8u * j)) & 0xFFu) << 8);
+        n.b = dvt_rank_base(DVT_BUF_ARG lv.urank, word, uw, j);
     }
-    return r;
 #endif
+    return n;
 }
 
 DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
@@ -1231,16 +1192,6 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                  * across steps costs registers, and our blob traced 1.2x slower on an H100 with it
                  * (docs/PERFORMANCE.md); its words are the same for every ray, so cached */
                 lv = dvt_level_get(DVT_BUF_ARG dp);
-#ifndef DVT_NO_UNIQUE /* else every node is ready when fetched */
-                if ((n.mask & DVT_NODE_READY) == 0u) {
-                    n = dvt_ready_node(DVT_BUF_ARG lv, n);
-                    stack_mask[dp] = n.mask;
-                    stack_a[dp] = n.a;
-#ifndef DACVOX_SVDAG32
-                    stack_b[dp] = n.b;
-#endif
-                }
-#endif
                 v = dvt_child(DVT_BUF_ARG lv, n, co);
                 if (h > s.leaf_log2) { /* the child is an inner node too */
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
@@ -1334,7 +1285,7 @@ DVT_FN dvt_uint dvt_lookup(DVT_BUF_PARAM dvt_ivec3 cell)
         dvt_uint bit = s.levels - 1u - k;
         dvt_uint c = ((r.x >> bit) & 1u) | (((r.y >> bit) & 1u) << 1) | (((r.z >> bit) & 1u) << 2);
         if (((n.mask >> c) & 1u) == 0u) return 0u;
-        v = dvt_child(DVT_BUF_ARG lv, dvt_ready_node(DVT_BUF_ARG lv, n), c);
+        v = dvt_child(DVT_BUF_ARG lv, n, c);
         if (k + 1u < s.inner) {
             lv = dvt_level_get(DVT_BUF_ARG k + 1u);
             n = dvt_fetch_node(DVT_BUF_ARG lv, v);

@@ -96,7 +96,7 @@ static void check_readers(const char *what, const uint32_t *words, size_t num_wo
         dv_dac_desc dd = dv_blob_dac_desc(words, k);
         for (node = 0; node < rd.count; node++) {
             uint32_t mask, base;
-            dvt_node n = dvt_ready_node(&b, dvt_level_get(&b, k), dvt_fetch_node(&b, dvt_level_get(&b, k), node));
+            dvt_node n = dvt_fetch_node(&b, dvt_level_get(&b, k), node);
             dv_rank_mask_and_base(words, rd, node, &mask, &base);
             bad += (n.mask & 0xFFu) != mask || n.a != base;
             if (dv_blob_record(words, k, DV_BLOB_DIR_UNIQUE)) {
