@@ -159,7 +159,6 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #endif
 #endif
 
-
 /* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1): the per-ray stack depth. */
 #define DVT_MAX_INNER 20u
 /* Words per inner level in the level descriptor table (DVT_LEVEL). */
@@ -248,15 +247,14 @@ DVT_TYPEDEF(dvt_scene)
  *   SVDAG32: a = the node's word;
  *   thesis:  a = the node's word index in the thesis array (its header is DAC value a).
  * (Until the fifth session a blob node was fetched in two steps, the rank bases only when a ray
- * entered a child: readying it at once is 1.03x fewer CPU instructions and faster on llvmpipe,
- * docs/PERFORMANCE.md.) */
+ * entered a child: reading it whole at once takes 2.2% fewer CPU instructions and is faster on
+ * llvmpipe, docs/PERFORMANCE.md.) */
 struct dvt_node {
     dvt_uint mask;
     dvt_uint a;
     dvt_uint b;
 };
 DVT_TYPEDEF(dvt_node)
-
 
 /* A leaf in registers: occupancy bits (lo, hi: cell x + s*y + s*s*z, s = 2 or 4) and, for
  * colour 2^3 leaves, the 8 palette bytes (c0, c1); for colour 4^3 leaves c0 is the leaf index. */
