@@ -4,7 +4,8 @@
  * switch lines it builds, our blob's shader with checked mode and shared levels (same images),
  * a step cap of 1 (every ray misses: the switches reach the shader) and a switch that breaks
  * the compile (an error, not a crash). Then the structures' buffers kept side by side
- * (cli_gpu_select), and bench --gpu taking turns between them, with --define and --variant.
+ * (cli_gpu_select), our blob's shader specialised per blob and generic, and bench --gpu taking
+ * turns between them, with --define and --variant.
  * Skips (77) when no GL 4.3 context can be made (or the CLI was built without tools/gpu), after
  * the define checks. */
 #include "harness.h"
@@ -124,6 +125,50 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
     compare(gpu, &s, CLI_THESIS, 30.0, 0);
     compare(gpu, &s, CLI_THESIS, 300.0, 1);
     cli_scene_free(&s);
+}
+
+/* Our blob's shader is compiled for each blob's specialisation at its upload, again when the
+ * next blob needs another (a deeper DAC, another leaf kind), and never with generic: every
+ * blob renders what the CPU renders, and cli_gpu_specialization names what the shader was
+ * compiled for. */
+static void check_specialization(void)
+{
+    static const char *const specs[3] = {"gen:menger:3", "gen:sphere:64", "gen:menger:3"};
+    cli_scene s[3];
+    cli_scene_request req;
+    cli_ctx ctx = quiet();
+    char want[3][DACVOX_GLSL_DEFINES_SIZE];
+    int k, generic, round;
+    for (k = 0; k < 3; k++) {
+        memset(&req, 0, sizeof req);
+        req.geometry_only = k == 2;
+        if (cli_scene_load(&ctx, specs[k], &req, &s[k])) {
+            CHECK_MSG(0, "cannot load %s", specs[k]);
+            while (k-- > 0) cli_scene_free(&s[k]);
+            return;
+        }
+        CHECK_STATUS(dacvox_blob_glsl_defines(s[k].words, s[k].num_words, want[k], sizeof want[k], NULL), DACVOX_OK);
+    }
+    /* three different specialisations, else the recompiles are not exercised */
+    CHECK(strcmp(want[0], want[1]) != 0 && strcmp(want[1], want[2]) != 0 && strcmp(want[0], want[2]) != 0);
+    for (generic = 0; generic < 2; generic++) {
+        cli_gpu *gpu = NULL;
+        dacvox_error e;
+        if (cli_gpu_open(&gpu, NULL, generic, &e) != DACVOX_OK) {
+            CHECK_MSG(0, "cli_gpu_open: %s", e.message);
+            break;
+        }
+        for (round = 0; round < 4; round++) {
+            k = round % 3;
+            compare(gpu, &s[k], CLI_OURS, 30.0 + 90.0 * round, round & 1);
+            CHECK_MSG(!strcmp(cli_gpu_specialization(gpu, CLI_OURS), generic ? "" : want[k]),
+                      "%s%s: shader for '%s'", specs[k], k == 2 ? " (geometry)" : "",
+                      cli_gpu_specialization(gpu, CLI_OURS));
+        }
+        cli_gpu_close(gpu);
+    }
+    printf("our blob's shader specialised per blob (three in turn) and generic: the CPU's images\n");
+    for (k = 0; k < 3; k++) cli_scene_free(&s[k]);
 }
 
 /* Each structure keeps its own buffers: two different scenes uploaded as two structures of one
@@ -380,6 +425,35 @@ static void check_bench_variant(void)
         free(text);
     }
 }
+
+/* bench --variant-generic: the variant is our blob's generic shader (no --variant needed), beside
+ * the specialised one (or the generic one too with --generic): the same hits, flags in the JSON. */
+static void check_bench_variant_generic(void)
+{
+    const char *args[] = {"dacvox", "bench", "gen:sphere:64", "--size", "16x16", "--frames", "2", "--warmup", "1",
+                          "--warmup-seconds", "0", "--paths", "orbit", "--rays", "primary", "--cpu", "none",
+                          "--no-baseline", "--variant-generic", "--json", NULL, "--gpu", "--generic"};
+    int generic;
+    for (generic = 0; generic < 2; generic++) {
+        char *text = bench_json(22 + generic, args, 20, generic ? "bench_generic.json" : "bench_variant_generic.json");
+        const char *p;
+        double ours_hits, var_hits;
+        if (!text) continue;
+        CHECK_MSG(strstr(text, generic ? "\"gpu_generic\": true, \"gpu_variant_generic\": true"
+                                       : "\"gpu_generic\": false, \"gpu_variant_generic\": true") != NULL,
+                  "%.300s", text);
+        CHECK(count(text, "\"structure\": \"ours\"") == 1 && count(text, "\"structure\": \"variant\"") == 1);
+        p = strstr(text, "\"structure\": \"ours\"");
+        if (!p) p = text;
+        ours_hits = json_number(&p, "\"hits\": ");
+        p = strstr(text, "\"structure\": \"variant\"");
+        if (!p) p = text;
+        var_hits = json_number(&p, "\"hits\": ");
+        printf("bench --variant-generic%s: ours %g hits, variant %g\n", generic ? " --generic" : "", ours_hits, var_hits);
+        CHECK(ours_hits > 0 && var_hits == ours_hits);
+        free(text);
+    }
+}
 #endif
 
 int main(void)
@@ -405,11 +479,13 @@ int main(void)
     }
     cli_gpu_close(gpu);
     check_select();
+    check_specialization();
     check_defines();
     check_bench_defines();
     check_bench_turns();
     check_bench_two_scenes();
     check_bench_variant();
+    check_bench_variant_generic();
     return tu_finish("test_cli_render_gpu");
 #else
     return tu_skip("test_cli_render_gpu", "the CLI was built without tools/gpu");
