@@ -421,7 +421,11 @@ static void check_bench_variant(void)
         printf("bench --variant: ours %g hits, %g Mrays/s; variant (1-step cap) %g hits, %g Mrays/s; ours/var %g\n",
                ours_hits, ours_mrays, var_hits, var_mrays, ours_ratio);
         CHECK(ours_hits > 0 && var_hits == 0);
-        CHECK(var_mrays > 0 && fabs(ours_ratio - ours_mrays / var_mrays) <= 0.01 * ours_ratio + 1e-3);
+        /* the JSON prints M rays/s to 0.001: allow for that rounding in both (tiny, slow frames
+         * under the sanitizers print 0.027 and the like) */
+        CHECK_MSG(var_mrays > 0 && fabs(ours_ratio - ours_mrays / var_mrays) <=
+                                       0.01 * ours_ratio + 0.0005 * (1.0 + ours_ratio) / var_mrays + 1e-3,
+                  "ours/var %g against %g / %g", ours_ratio, ours_mrays, var_mrays);
         free(text);
     }
 }
