@@ -247,8 +247,8 @@ DVT_TYPEDEF(dvt_scene)
  *   SVDAG32: a = the node's word;
  *   thesis:  a = the node's word index in the thesis array (its header is DAC value a).
  * (Until the fifth session a blob node was fetched in two steps, the rank bases only when a ray
- * entered a child: reading it whole at once takes 2.2% fewer CPU instructions and is faster on
- * llvmpipe, docs/PERFORMANCE.md.) */
+ * entered a child: reading it whole at once is faster on llvmpipe and about even on the CPU,
+ * docs/PERFORMANCE.md.) */
 struct dvt_node {
     dvt_uint mask;
     dvt_uint a;
