@@ -1240,7 +1240,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 if (h >= s.leaf_log2) {
                     n.mask = stack_mask[dp];
                     n.a = stack_a[dp];
-#ifndef DACVOX_SVDAG32
+#if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
                     n.b = stack_b[dp];
 #endif
                 }
