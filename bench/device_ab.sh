@@ -7,6 +7,7 @@
 #   a.csv         ours (specialised per blob), SVDAG32 and thesis on the thesis models
 #   b.csv         the same on the default, --read-cost 1 and --read-cost 8 blobs of those models
 #   c.csv         ours and SVDAG32 on sphere 1024 and terrain 2048 (no thesis DAC)
+#   q.csv         with QUICK=1 only: ours, generic (variant), SVDAG32 and thesis, thesis models
 cd "$(dirname "$0")"
 for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
 export LD_LIBRARY_PATH=$PWD/lib MESA_SHADER_CACHE_DIR=/tmp/mc
@@ -17,6 +18,12 @@ vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err; }
 vk || { export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json; vk; }
 cat $R/vk.err; grep -i "regist\|spill\|local\|instr" $R/vk.tsv | head -40; save
 B="--gpu --cpu none --size 1920x1080 --warmup 3 --paths orbit --rays primary"
+# QUICK=1 (little device time left): one run - ours specialised, the generic shader as the
+# variant, SVDAG32 and thesis, side by side - then stop
+if [ "${QUICK:-0}" = 1 ]; then
+  timeout ${LIMIT_Q:-150} ./dacvox bench T/*.vox $B --frames 5 --variant-generic --csv $R/q.csv 2>&1 | tail -16; save
+  exit 0
+fi
 q() { grep -v "Mrays/s$" | grep -iv "^scene\\|gltimer" | tail -4; date +%T; }
 variant() { # I NAME SWITCHES
   local args
