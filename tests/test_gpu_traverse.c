@@ -7,6 +7,7 @@
  * (DACVOX_SHARED_LEVELS), the SVDAG32 baseline (DACVOX_SVDAG32), the thesis DAC baseline
  * (DACVOX_THESIS: every ray's hit equal to the CPU thesis mode's), any-hit queries and point
  * lookups. Every blob is also traced by a shader specialised for it (dacvox_blob_glsl_defines),
+ * alone and with the benchmark switch DVT_NODE_IN_REGISTERS,
  * and must be an empty scene to shaders specialised for less than it uses (another leaf kind,
  * fewer DAC levels, no unique children). Skips (77) only when no OpenGL 4.3 context can be
  * created at all. */
@@ -24,24 +25,26 @@ int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (n
 
 #define RAYS 10000
 
-enum { BLOB, BLOB_SHARED, BLOB_EXP, BLOB_SPEC, SVDAG32, THESIS, PROGRAMS };
+enum { BLOB, BLOB_SHARED, BLOB_EXP, BLOB_SPEC, BLOB_SPEC_REGS, SVDAG32, THESIS, PROGRAMS };
 static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",    "blob, shared-memory levels", "blob, experimental switches",
-                                                    "blob, specialised", "svdag32", "thesis DAC"};
+                                                    "blob, specialised", "blob, specialised, node in registers",
+                                                    "svdag32", "thesis DAC"};
 /* BLOB_EXP: every DVT_EXP_* switch of glsl/dacvox.glsl at once (docs/PERFORMANCE.md: each is
  * timed alone on a card by bench/device_ab.sh; here each must give the CPU's answers) */
 static const char *const PROGRAM_DEFINES[PROGRAMS] = {
     "", "#define DACVOX_SHARED_LEVELS 1\n",
     "#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n#define DVT_EXP_REC_CONST 1\n"
     "#define DVT_EXP_C2_BYTES 1\n#define DVT_EXP_FIELD2 1\n#define DVT_EXP_CHILD_SELECT 1\n",
-    NULL /* BLOB_SPEC: per blob, spec_program */, "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n"};
+    NULL /* BLOB_SPEC: per blob, spec_program */, NULL /* BLOB_SPEC_REGS: the same + DVT_NODE_IN_REGISTERS */,
+    "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n"};
 
 /* Specialised programs, compiled once per set of defines. */
-#define SPEC_CACHE 24
+#define SPEC_CACHE 48
 
 typedef struct gpu_state {
     dacvox_gpu *gpu;
-    dacvox_gpu_program *program[PROGRAMS]; /* [BLOB_SPEC]: the blob's, set before each compare */
-    char spec_defines[SPEC_CACHE][DACVOX_GLSL_DEFINES_SIZE];
+    dacvox_gpu_program *program[PROGRAMS]; /* [BLOB_SPEC], [BLOB_SPEC_REGS]: the blob's, set per blob */
+    char spec_defines[SPEC_CACHE][2 * DACVOX_GLSL_DEFINES_SIZE];
     dacvox_gpu_program *spec[SPEC_CACHE];
     int specs;
     int saw_deep_dac, saw_unique, saw_no_unique; /* among the specialised shaders that traced */
@@ -295,10 +298,16 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         CHECK_STATUS(dacvox_traversal_init(&trav, words, num, NULL), DACVOX_OK);
         CHECK_STATUS(dacvox_blob_glsl_defines(words, num, spec, sizeof spec, NULL), DACVOX_OK);
         g->program[BLOB_SPEC] = spec_program(g, spec);
+        {
+            /* the benchmark switch that keeps the current node in registers (bench/device_variants.txt) */
+            char regs[2 * DACVOX_GLSL_DEFINES_SIZE];
+            snprintf(regs, sizeof regs, "#define DVT_NODE_IN_REGISTERS 1\n%s", spec);
+            g->program[BLOB_SPEC_REGS] = spec_program(g, regs);
+        }
         g->saw_deep_dac |= strstr(spec, "DACVOX_DAC_LEVELS 1\n") == NULL;
         g->saw_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 1\n") != NULL;
         g->saw_no_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 0\n") != NULL;
-        for (p = BLOB; p <= BLOB_SPEC; p++) {
+        for (p = BLOB; p <= BLOB_SPEC_REGS; p++) {
             if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
             memset(&t, 0, sizeof t);
             t.scene = name;
@@ -425,7 +434,7 @@ int main(void)
                   "the specialised shaders must include a DAC deeper than 1 and both unique settings");
     }
     for (p = 0; p < PROGRAMS; p++)
-        if (p != BLOB_SPEC) dacvox_gpu_program_destroy(g.program[p]);
+        if (p != BLOB_SPEC && p != BLOB_SPEC_REGS) dacvox_gpu_program_destroy(g.program[p]);
     for (p = 0; p < g.specs; p++) dacvox_gpu_program_destroy(g.spec[p]);
     dacvox_gpu_destroy(g.gpu);
     return tu_finish("test_gpu_traverse");
