@@ -9,30 +9,44 @@
 /* glsl/dacvox.glsl's DACVOX_LEAF_KIND numbers (its DVT_LEAF_*). */
 enum { KIND_INLINE = 0, KIND_GEOMETRY_2 = 1, KIND_GEOMETRY_4 = 2, KIND_COLOR_2 = 3, KIND_COLOR_4 = 4 };
 
+static unsigned leaf_kind(uint32_t flags)
+{
+    int side2 = ((flags & DV_BLOB_FLAG_LEAF_LOG2_MASK) >> DV_BLOB_FLAG_LEAF_LOG2_SHIFT) == 1;
+    if (!(flags & DV_BLOB_FLAG_GEOMETRY_ONLY)) return side2 ? KIND_COLOR_2 : KIND_COLOR_4;
+    if (flags & DV_BLOB_FLAG_LEAF_MASKS_INLINE) return KIND_INLINE;
+    return side2 ? KIND_GEOMETRY_2 : KIND_GEOMETRY_4;
+}
+
+dacvox_status dv_blob_glsl_defines(const uint32_t *words, char *text, size_t capacity, dacvox_error *err)
+{
+    char lines[DACVOX_GLSL_DEFINES_SIZE];
+    uint32_t inner = words[DV_BLOB_HDR_INNER_LEVELS], k;
+    unsigned dac_levels = 1, unique = 0;
+    int n;
+    for (k = 0; k < inner; k++) {
+        uint32_t levels = dv_dac_desc_levels(dv_blob_dac_desc(words, k));
+        if (levels > dac_levels) dac_levels = levels;
+        if (dv_blob_record(words, k, DV_BLOB_DIR_UNIQUE)) unique = 1;
+    }
+    n = snprintf(lines, sizeof lines,
+                 "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n",
+                 leaf_kind(words[DV_BLOB_HDR_FLAGS]), dac_levels, unique);
+    if (n < 0 || (size_t)n >= capacity) {
+        if (capacity) text[0] = '\0';
+        return dv_error(err, DACVOX_ERROR_BUFFER_TOO_SMALL, "text", DACVOX_NO_OFFSET,
+                        "the defines need DACVOX_GLSL_DEFINES_SIZE bytes");
+    }
+    memcpy(text, lines, (size_t)n + 1);
+    return DACVOX_OK;
+}
+
 dacvox_status dacvox_blob_glsl_defines(const uint32_t *words, size_t num_words, char *text, size_t capacity,
                                        dacvox_error *err)
 {
-    dacvox_blob_stats s;
-    char lines[DACVOX_GLSL_DEFINES_SIZE];
-    unsigned kind, dac_levels = 1, unique = 0, k;
     dacvox_status st;
-    int n;
     if (!text || capacity == 0)
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "text", DACVOX_NO_OFFSET, "NULL or empty output buffer");
     text[0] = '\0';
-    if ((st = dacvox_blob_get_stats(words, num_words, &s, err)) != DACVOX_OK) return st;
-    if (s.geometry_only) kind = s.leaf_masks_inline ? KIND_INLINE : s.leaf_side == 2 ? KIND_GEOMETRY_2 : KIND_GEOMETRY_4;
-    else kind = s.leaf_side == 2 ? KIND_COLOR_2 : KIND_COLOR_4;
-    for (k = 0; k < s.inner_levels; k++) {
-        if (s.level[k].dac_levels > dac_levels) dac_levels = s.level[k].dac_levels;
-        if (s.level[k].unique) unique = 1;
-    }
-    n = snprintf(lines, sizeof lines,
-                 "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n", kind,
-                 dac_levels, unique);
-    if (n < 0 || (size_t)n >= capacity)
-        return dv_error(err, DACVOX_ERROR_BUFFER_TOO_SMALL, "text", DACVOX_NO_OFFSET,
-                        "the defines need DACVOX_GLSL_DEFINES_SIZE bytes");
-    memcpy(text, lines, (size_t)n + 1);
-    return DACVOX_OK;
+    if ((st = dacvox_blob_validate(words, num_words, err)) != DACVOX_OK) return st;
+    return dv_blob_glsl_defines(words, text, capacity, err);
 }

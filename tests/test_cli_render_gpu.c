@@ -392,6 +392,16 @@ static double json_number(const char **p, const char *key)
     return strtod(*p, NULL);
 }
 
+/* Where the first row of this structure starts (text itself when there is none). */
+static const char *json_row(const char *text, const char *structure)
+{
+    char key[64];
+    const char *p;
+    snprintf(key, sizeof key, "\"structure\": \"%s\"", structure);
+    p = strstr(text, key);
+    return p ? p : text;
+}
+
 /* bench --gpu --variant: a fourth row per path, our blob in a shader with the variant's switches
  * only (a 1-step cap: every ray misses there, while ours, with --define's generous cap, hits),
  * traced in turns; ours' row carries ours / variant; the JSON records both switch sets. */
@@ -409,13 +419,11 @@ static void check_bench_variant(void)
         CHECK(strstr(text, "\"gpu_variant\": [\"DACVOX_BOUNDS_CHECK 1\", \"DACVOX_MAX_STEPS 1u\"]") != NULL);
         CHECK_MSG(count(text, "\"structure\": \"ours\"") == 1 && count(text, "\"structure\": \"variant\"") == 1,
                   "%.300s", text);
-        p = strstr(text, "\"structure\": \"ours\"");
-        if (!p) p = text;
+        p = json_row(text, "ours");
         ours_hits = json_number(&p, "\"hits\": ");
         ours_mrays = json_number(&p, "\"mrays_per_s\": ");
         ours_ratio = json_number(&p, "\"ratio_ours_variant\": ");
-        p = strstr(text, "\"structure\": \"variant\"");
-        if (!p) p = text;
+        p = json_row(text, "variant");
         var_hits = json_number(&p, "\"hits\": ");
         var_mrays = json_number(&p, "\"mrays_per_s\": ");
         printf("bench --variant: ours %g hits, %g Mrays/s; variant (1-step cap) %g hits, %g Mrays/s; ours/var %g\n",
@@ -447,11 +455,9 @@ static void check_bench_variant_generic(void)
                                        : "\"gpu_generic\": false, \"gpu_variant_generic\": true") != NULL,
                   "%.300s", text);
         CHECK(count(text, "\"structure\": \"ours\"") == 1 && count(text, "\"structure\": \"variant\"") == 1);
-        p = strstr(text, "\"structure\": \"ours\"");
-        if (!p) p = text;
+        p = json_row(text, "ours");
         ours_hits = json_number(&p, "\"hits\": ");
-        p = strstr(text, "\"structure\": \"variant\"");
-        if (!p) p = text;
+        p = json_row(text, "variant");
         var_hits = json_number(&p, "\"hits\": ");
         printf("bench --variant-generic%s: ours %g hits, variant %g\n", generic ? " --generic" : "", ours_hits, var_hits);
         CHECK(ours_hits > 0 && var_hits == ours_hits);

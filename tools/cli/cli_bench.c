@@ -326,17 +326,12 @@ static void json_defines(text *t, const char *key, const char *d)
     text_printf(t, "],");
 }
 
-/* "bench: SCENE: our blob's shader for DACVOX_LEAF_KIND 3, ..." from the specialisation lines. */
+/* "bench: SCENE: our blob's shader for DACVOX_LEAF_KIND 3 DACVOX_DAC_LEVELS 1 ..." */
 static void print_specialization(cli_ctx *ctx, const char *scene, const char *spec)
 {
-    fprintf(ctx->err, "bench: %s: our blob's shader for", scene);
-    while (*spec) {
-        const char *end = strchr(spec, '\n');
-        if (!end || end - spec < 8) break;
-        fprintf(ctx->err, " %.*s", (int)(end - spec - 8), spec + 8);
-        spec = end + 1;
-    }
-    fprintf(ctx->err, "\n");
+    fprintf(ctx->err, "bench: %s: our blob's shader for ", scene);
+    cli_print_defines(ctx->err, spec, " ", "", " ");
+    fputc('\n', ctx->err);
 }
 
 static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *rows, size_t n)

@@ -2,6 +2,7 @@
 #if !defined(_WIN32) && !defined(_POSIX_C_SOURCE)
 #  define _POSIX_C_SOURCE 200809L
 #endif
+#include "blob_internal.h"
 #include "cli_internal.h"
 #include "cli_output.h"
 
@@ -225,9 +226,7 @@ static void encoding_text(FILE *f, const dacvox_blob_level_stats *l, int json)
     fputs(l->dac_levels ? ")" : "0)", f);
 }
 
-/* The "#define NAME VALUE" lines of dacvox_blob_glsl_defines as "NAME VALUE" items, joined by
- * sep, each between quote characters (JSON) or not. */
-static void print_defines(FILE *o, const char *defines, const char *sep, const char *quote, const char *colon)
+void cli_print_defines(FILE *o, const char *defines, const char *sep, const char *quote, const char *colon)
 {
     const char *d = defines;
     int first = 1;
@@ -293,7 +292,7 @@ static void print_json(FILE *o, const char *path, const dacvox_blob_stats *st, c
     LEVEL_ARRAY("pointers_by_level", st->level[k].pointer_bytes);
 #undef LEVEL_ARRAY
     fprintf(o, "}, \"bits_per_voxel\": %.4f, \"glsl_defines\": {", st->bits_per_voxel);
-    print_defines(o, defines, ", ", "\"", ": ");
+    cli_print_defines(o, defines, ", ", "\"", ": ");
     fputs("}}\n", o);
 }
 
@@ -340,7 +339,7 @@ static void print_text(FILE *o, const char *path, const dacvox_blob_stats *st, c
     fprintf(o, "  padding         %llu\n", (unsigned long long)st->bytes_padding);
     fprintf(o, "bits per voxel:   %.4f\n", st->bits_per_voxel);
     fputs("glsl defines:     ", o);
-    print_defines(o, defines, ", ", "", " ");
+    cli_print_defines(o, defines, ", ", "", " ");
     fputc('\n', o);
 }
 
@@ -363,7 +362,7 @@ int cli_blob_info(cli_ctx *ctx, int argc, char **argv)
     if (!path) return cli_fail(ctx, "info: missing input file");
     if (read_blob(ctx, path, &w, &n)) return 1;
     s = dacvox_blob_get_stats(w, n, &st, &e);
-    if (s == DACVOX_OK) s = dacvox_blob_glsl_defines(w, n, defines, sizeof defines, &e);
+    if (s == DACVOX_OK) s = dv_blob_glsl_defines(w, defines, sizeof defines, &e); /* validated just now */
     if (s == DACVOX_OK) {
         if (json) print_json(ctx->out, path, &st, defines);
         else print_text(ctx->out, path, &st, defines);

@@ -31,6 +31,10 @@ int cli_has_suffix(const char *path, const char *suffix);
 /* Writes one "x y z c" line per voxel. 0 on success, 1 (after a message) on a write error. */
 int cli_print_voxels(cli_ctx *ctx, const dacvox_voxel *v, uint64_t n);
 
+/* The "#define NAME VALUE" lines of dacvox_blob_glsl_defines as NAME, colon, VALUE items joined
+ * by sep, each NAME between quote characters (JSON: "\"", ": ") or not. */
+void cli_print_defines(FILE *o, const char *defines, const char *sep, const char *quote, const char *colon);
+
 /* Handlers by input format. */
 int cli_vox_info(cli_ctx *ctx, int argc, char **argv);
 int cli_vox_dump(cli_ctx *ctx, int argc, char **argv);

@@ -5,6 +5,7 @@
  * traversals do. */
 #include "cli_render.h"
 
+#include "blob_internal.h"
 #include "util.h"
 
 #include <math.h>
@@ -230,7 +231,7 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
     char spec[DACVOX_GLSL_DEFINES_SIZE] = "";
     dacvox_status st = DACVOX_OK;
     if ((which == CLI_OURS || which == CLI_VARIANT) && !g->generic[which])
-        st = dacvox_blob_glsl_defines(s->words, s->num_words, spec, sizeof spec, err);
+        st = dv_blob_glsl_defines(s->words, spec, sizeof spec, err); /* validated at the scene's load */
     if (st == DACVOX_OK) st = program_for(g, which, spec, err);
     if (st != DACVOX_OK) return st;
     if (which == CLI_SVDAG32) {
