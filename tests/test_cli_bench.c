@@ -1,8 +1,10 @@
 /* CLI bench on a small generated scene, CPU only: the CSV keeps its columns (new ones appended),
  * has a row per structure (ours, SVDAG32, the thesis DAC) with the same hits (same cells, same
  * cameras), and ours' rows carry both ratios, equal to the quotients of the Mrays/s columns; the
- * JSON has the same rows; --no-baseline leaves ours alone; --warmup-seconds out of range and
- * --variant without --gpu are refused; a blob too big to decode gets no baseline, with a hint. */
+ * JSON has the same rows; with two thread counts, paths and ray kinds the structures take turns
+ * (same rays and hits per device, path and ray kind; warm-up not counted); --no-baseline leaves
+ * ours alone; --warmup-seconds out of range and --variant without --gpu are refused; a blob too
+ * big to decode gets no baseline, with a hint. */
 #include "harness.h"
 
 #include "cli_capture.h"
@@ -16,12 +18,13 @@
     "mrays_per_s,hit_percent,ratio_ours_svdag32,clock,gpu_wall_ms_per_frame,ratio_ours_thesis,ratio_ours_variant\n"
 
 typedef struct row {
-    char structure[64];
-    unsigned long long hits;
+    char structure[64], device[64], path[64], rays[64];
+    unsigned long long traced, primary, hits;
     double mrays, ratio_sv, ratio_th, ratio_var;
 } row;
 
-/* Fields 2 (structure), 11 (hits), 14 (Mrays/s), 16, 19 and 20 (ratios) of one CSV line. */
+/* Fields 2-5 (structure, device, path, rays), 9-11 (traced and primary rays, hits), 14
+ * (Mrays/s), 16, 19 and 20 (ratios) of one CSV line. */
 static int parse_row(const char *line, row *r)
 {
     char field[21][64];
@@ -38,12 +41,38 @@ static int parse_row(const char *line, row *r)
     }
     if (n != 19) return 0;
     snprintf(r->structure, sizeof r->structure, "%s", field[1]);
+    snprintf(r->device, sizeof r->device, "%s", field[2]);
+    snprintf(r->path, sizeof r->path, "%s", field[3]);
+    snprintf(r->rays, sizeof r->rays, "%s", field[4]);
+    r->traced = strtoull(field[8], NULL, 10);
+    r->primary = strtoull(field[9], NULL, 10);
     r->hits = strtoull(field[10], NULL, 10);
     r->mrays = strtod(field[13], NULL);
     r->ratio_sv = strtod(field[15], NULL);
     r->ratio_th = strtod(field[18], NULL);
     r->ratio_var = strtod(field[19], NULL);
     return 1;
+}
+
+/* Rows of a CSV file (its header checked), at most max. */
+static int read_rows(const char *csv, row *rows, int max)
+{
+    size_t size;
+    int n = 0;
+    char *text = (char *)tu_read_file(csv, &size);
+    const char *line;
+    CHECK(text != NULL);
+    if (!text) return 0;
+    text[size] = '\0'; /* tu_read_file leaves room for it */
+    line = strchr(text, '\n');
+    CHECK_MSG(strncmp(text, CSV_HEADER, strlen(CSV_HEADER)) == 0, "CSV header: %.*s", (int)(line ? line - text : 0),
+              text);
+    for (; line && line[1] && n < max; line = strchr(line + 1, '\n')) {
+        CHECK_MSG(parse_row(line + 1, &rows[n]), "CSV row: %s", line + 1);
+        n++;
+    }
+    free(text);
+    return n;
 }
 
 static void bench(int baseline)
@@ -62,20 +91,7 @@ static void bench(int baseline)
     if (!baseline) args[18] = "--no-baseline";
     rc = run(&out, &err, args);
     CHECK_MSG(rc == 0, "bench failed: %s", err);
-    text = (char *)tu_read_file(csv, &size);
-    CHECK(text != NULL);
-    if (text) {
-        const char *line;
-        text[size] = '\0'; /* tu_read_file leaves room for it */
-        line = strchr(text, '\n');
-        CHECK_MSG(strncmp(text, CSV_HEADER, strlen(CSV_HEADER)) == 0, "CSV header: %.*s", (int)(line ? line - text : 0),
-                  text);
-        for (; line && line[1] && n < 8; line = strchr(line + 1, '\n')) {
-            CHECK_MSG(parse_row(line + 1, &rows[n]), "CSV row: %s", line + 1);
-            n++;
-        }
-        free(text);
-    }
+    n = read_rows(csv, rows, 8);
     for (i = 0; i < n; i++) {
         if (!strcmp(rows[i].structure, "ours")) ours = i;
         if (!strcmp(rows[i].structure, "svdag32")) sv = i;
@@ -104,6 +120,49 @@ static void bench(int baseline)
     printf("bench %s: %d rows", baseline ? "with baselines" : "--no-baseline", n);
     for (i = 0; i < n; i++) printf(", %s %.1f Mrays/s", rows[i].structure, rows[i].mrays);
     printf("\n");
+    free(out);
+    free(err);
+}
+
+/* Two thread counts, two paths, both ray kinds: the structures take turns frame by frame, so
+ * each (device, path, rays) has one row per structure, every row counts its timed frames' rays
+ * only (not the warm-up round's), and the structures of one (device, path, rays) traced the same
+ * rays with the same hits, as do the two thread counts; the two paths see different hits. */
+static void turns(void)
+{
+    enum { W = 48, H = 32, FRAMES = 2, ROWS = 24 };
+    char csv[512], *out = NULL, *err = NULL;
+    const char *args[] = {"bench", "gen:menger:2", "--size", "48x32", "--frames", "2", "--warmup", "1", "--paths",
+                          "orbit,random", "--rays", "primary,shadow", "--cpu", "1,2", "--csv", NULL, NULL};
+    row rows[ROWS + 1];
+    int n, i, j, same = 0, differ = 0;
+    snprintf(csv, sizeof csv, "%s", tu_tmp_path("bench_turns.csv"));
+    args[15] = csv;
+    CHECK_MSG(run(&out, &err, args) == 0, "bench failed: %s", err);
+    n = read_rows(csv, rows, ROWS + 1);
+    CHECK_MSG(n == ROWS, "%d CSV rows, not %d", n, ROWS);
+    for (i = 0; i < n; i++) {
+        row *r = &rows[i];
+        CHECK_MSG(r->primary == (unsigned long long)FRAMES * W * H, "%s %s %s %s: %llu primary rays", r->structure,
+                  r->device, r->path, r->rays, r->primary);
+        CHECK(!strcmp(r->rays, "shadow") ? r->traced > r->primary : r->traced == r->primary);
+        CHECK(r->hits > 0);
+        for (j = 0; j < n; j++) {
+            const row *q = &rows[j];
+            if (j == i || strcmp(q->rays, r->rays)) continue;
+            if (!strcmp(q->path, r->path)) {
+                CHECK_MSG(q->hits == r->hits && q->traced == r->traced, "%s %s %s %s: %llu hits, %llu rays; %s %s: %llu, %llu",
+                          r->structure, r->device, r->path, r->rays, r->hits, r->traced, q->structure, q->device,
+                          q->hits, q->traced);
+                same += !strcmp(q->device, r->device) && strcmp(q->structure, r->structure);
+            } else if (!strcmp(q->device, r->device) && !strcmp(q->structure, r->structure)) {
+                differ += q->hits != r->hits;
+            }
+        }
+    }
+    CHECK_MSG(same == ROWS * 2, "%d pairs of structures side by side", same); /* each row meets 2 others */
+    CHECK_MSG(differ == ROWS, "%d rows whose other path has other hits", differ);
+    printf("bench turns: %d rows, 2 thread counts x 2 paths x 2 ray kinds x 3 structures\n", n);
     free(out);
     free(err);
 }
@@ -171,6 +230,7 @@ int main(void)
 {
     bench(1);
     bench(0);
+    turns();
     warmup_seconds();
     big_blob();
     return tu_finish("test_cli_bench");

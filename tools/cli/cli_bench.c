@@ -413,30 +413,38 @@ static void fill_ratios(bench_row *rows, size_t n)
     }
 }
 
-/* One run of a path on the CPU: warm-up frames untimed, then frames timed one by one. */
-static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const dacvox_tracer *tr,
-                   unsigned threads, bench_row *row, uint8_t *rgba)
+/* One thread count and path of one scene on the CPU, every structure in rows (NULL: not traced)
+ * taking turns frame by frame, as on the GPU: the warm-up rounds untimed, then the timed ones.
+ * A shared machine's load changes within seconds, and taking turns puts it on every structure
+ * alike (one structure after the other moved one-thread ratios by up to 1.25x between runs). */
+static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const dacvox_tracer tr[CLI_STRUCTURES],
+                   unsigned threads, bench_path path, int shadows, bench_row *rows[CLI_STRUCTURES], uint8_t *rgba)
 {
     dacvox_render_options opt;
     long long f;
     dacvox_error e;
     dacvox_render_options_defaults(&opt);
-    opt.shadows = row->shadows;
+    opt.shadows = shadows;
     for (f = -a->warmup; f < a->frames; f++) {
         dacvox_camera cam;
-        dacvox_render_stats st;
-        double t0;
-        dacvox_status r = path_camera(row->path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width,
-                                      a->height, &cam, &e);
+        int w;
+        dacvox_status r = path_camera(path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width, a->height,
+                                      &cam, &e);
         if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
-        t0 = cli_now();
-        r = cli_render_cpu(tr, &cam, &opt, threads, rgba, &st, &e);
-        if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: render", r, &e);
-        if (f < 0) continue;
-        row->seconds += cli_now() - t0;
-        row->rays += st.primary_rays + st.shadow_rays;
-        row->primary += st.primary_rays;
-        row->hits += st.hits;
+        for (w = 0; w < CLI_STRUCTURES; w++) {
+            bench_row *row = rows[w];
+            dacvox_render_stats st;
+            double t0;
+            if (!row) continue;
+            t0 = cli_now();
+            r = cli_render_cpu(&tr[w], &cam, &opt, threads, rgba, &st, &e);
+            if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: render", r, &e);
+            if (f < 0) continue;
+            row->seconds += cli_now() - t0;
+            row->rays += st.primary_rays + st.shadow_rays;
+            row->primary += st.primary_rays;
+            row->hits += st.hits;
+        }
     }
     return 0;
 }
@@ -519,9 +527,10 @@ static bench_row *push_row(bench_row **rows, size_t *n, size_t *cap)
     return &(*rows)[(*n)++];
 }
 
-/* A GPU row's index per structure, path and variant; NO_ROW where none is traced. */
+/* A row's index per device (CPU thread counts, then the GPU), structure, path and ray kind;
+ * NO_ROW where none is traced. */
 #define NO_ROW ((size_t)-1)
-typedef size_t gpu_row_index[CLI_STRUCTURES][PATH_COUNT][2];
+typedef size_t row_index[BENCH_MAX_THREAD_COUNTS + 1][CLI_STRUCTURES][PATH_COUNT][2];
 
 static void print_progress(cli_ctx *ctx, const bench_row *r)
 {
@@ -529,15 +538,13 @@ static void print_progress(cli_ctx *ctx, const bench_row *r)
             path_names[r->path], r->shadows ? "shadow" : "primary", row_mrays(r));
 }
 
-/* Every CPU thread count, path and variant for one structure of one scene, run now; with gpu,
- * its GPU rows too, only added to gpu_rows here (bench_gpu runs them, structures in turn).
- * CLI_VARIANT has GPU rows only (on the CPU it is our blob). */
-static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_structure which, int gpu,
-                           uint8_t *rgba, bench_row **rows, size_t *n, size_t *cap, gpu_row_index gpu_rows)
+/* The rows of one structure of one scene: every CPU thread count, path and ray kind, and with
+ * gpu the GPU's (device slot a->thread_counts). CLI_VARIANT has GPU rows only (on the CPU it is
+ * our blob). bench_cpu and bench_gpu then run them, structures in turn. */
+static int add_rows(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_structure which, int gpu,
+                    bench_row **rows, size_t *n, size_t *cap, row_index index)
 {
-    dacvox_tracer tr;
     int t, p, v;
-    if (cli_scene_tracer(ctx, s, which, &tr)) return 1;
     for (t = which == CLI_VARIANT ? a->thread_counts : 0; t <= a->thread_counts; t++) {
         char device[16];
         if (t == a->thread_counts) {
@@ -560,31 +567,49 @@ static int bench_structure(cli_ctx *ctx, const bench_args *a, const cli_scene *s
                 r->width = a->width;
                 r->height = a->height;
                 r->frames = a->frames;
-                if (t == a->thread_counts) {
-                    gpu_rows[which][p][v] = *n - 1;
-                    continue;
-                }
-                if (run_cpu(ctx, a, s, &tr, a->threads[t], r, rgba)) return 1;
-                print_progress(ctx, r);
+                index[t][which][p][v] = *n - 1;
             }
     }
+    return 0;
+}
+
+/* The rows of device slot t that index names, per structure (NULL: none). */
+static void turn_rows(bench_row *rows, row_index index, int t, int p, int v, bench_row *turn[CLI_STRUCTURES])
+{
+    int w;
+    for (w = 0; w < CLI_STRUCTURES; w++) turn[w] = index[t][w][p][v] == NO_ROW ? NULL : &rows[index[t][w][p][v]];
+}
+
+/* The CPU rows of one scene, thread count by thread count and path by path. */
+static int bench_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const dacvox_tracer tr[CLI_STRUCTURES],
+                     bench_row *rows, row_index index, uint8_t *rgba)
+{
+    int t, p, v, w;
+    for (t = 0; t < a->thread_counts; t++)
+        for (p = 0; p < PATH_COUNT; p++)
+            for (v = 0; v < 2; v++) {
+                bench_row *turn[CLI_STRUCTURES];
+                if (!a->paths[p] || !a->variants[v]) continue;
+                turn_rows(rows, index, t, p, v, turn);
+                if (run_cpu(ctx, a, s, tr, a->threads[t], (bench_path)p, v, turn, rgba)) return 1;
+                for (w = 0; w < CLI_STRUCTURES; w++)
+                    if (turn[w]) print_progress(ctx, turn[w]);
+            }
     return 0;
 }
 
 #if defined(DACVOX_CLI_GPU)
 /* The GPU rows of one scene (every structure uploaded), path by path. */
 static int bench_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_row *rows,
-                     gpu_row_index gpu_rows)
+                     row_index index)
 {
     int p, v, w;
     for (p = 0; p < PATH_COUNT; p++)
         for (v = 0; v < 2; v++) {
             bench_row *turn[CLI_STRUCTURES];
             int any = 0;
-            for (w = 0; w < CLI_STRUCTURES; w++) {
-                turn[w] = gpu_rows[w][p][v] == NO_ROW ? NULL : &rows[gpu_rows[w][p][v]];
-                any |= turn[w] != NULL;
-            }
+            turn_rows(rows, index, a->thread_counts, p, v, turn);
+            for (w = 0; w < CLI_STRUCTURES; w++) any |= turn[w] != NULL;
             if (!any) continue;
             if (run_gpu(ctx, a, s, gpu, (bench_path)p, v, turn)) return 1;
             for (w = 0; w < CLI_STRUCTURES; w++)
@@ -626,10 +651,12 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
 #endif
     for (i = 0; i < a.scene_count; i++) {
         cli_scene s;
-        gpu_row_index gpu_rows;
+        row_index index;
+        dacvox_tracer tr[CLI_STRUCTURES];
         int w, failed = 0;
         if (cli_scene_load(ctx, a.scenes[i], &a.req, &s)) goto done;
-        memset(gpu_rows, 0xFF, sizeof gpu_rows); /* every entry NO_ROW */
+        memset(index, 0xFF, sizeof index); /* every entry NO_ROW */
+        memset(tr, 0, sizeof tr);
         for (w = 0; w < CLI_STRUCTURES && !failed; w++) {
             int on_gpu = 0;
             if ((w == CLI_SVDAG32 || w == CLI_THESIS) && !a.baseline) continue;
@@ -647,11 +674,13 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
                 on_gpu = 1;
             }
 #endif
-            failed = bench_structure(ctx, &a, &s, (cli_structure)w, on_gpu, rgba, &rows, &n, &cap, gpu_rows);
+            failed = cli_scene_tracer(ctx, &s, (cli_structure)w, &tr[w]) ||
+                     add_rows(ctx, &a, &s, (cli_structure)w, on_gpu, &rows, &n, &cap, index);
         }
+        if (!failed) failed = bench_cpu(ctx, &a, &s, tr, rows, index, rgba);
 #if defined(DACVOX_CLI_GPU)
         if (!failed && gpu && !a.generic) print_specialization(ctx, a.scenes[i], cli_gpu_specialization(gpu, CLI_OURS));
-        if (!failed && gpu) failed = bench_gpu(ctx, &a, &s, gpu, rows, gpu_rows);
+        if (!failed && gpu) failed = bench_gpu(ctx, &a, &s, gpu, rows, index);
         if (gpu) cli_gpu_unload(gpu); /* no structure of this scene stays on the card */
 #endif
         cli_scene_free(&s);
