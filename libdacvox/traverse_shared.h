@@ -29,11 +29,13 @@ typedef struct dvt_uvec3 {
     uint32_t x, y, z;
 } dvt_uvec3;
 
-/* x86-64 without -mpopcnt, with GCC or Clang 14+ on glibc: the batch functions below are built
+/* x86-64 without -mpopcnt, with GCC or Clang 18+ on glibc: the batch functions below are built
  * twice, for CPUs with the POPCNT instruction and without, and the loader picks one (an ifunc;
- * our blob traced 1.10x-1.17x faster here). The traversal counts bits at every descent. */
+ * our blob traced 1.10x-1.17x faster here). The traversal counts bits at every descent. Clang
+ * before 18 names the ifunc "NAME.ifunc", which callers in other files (traverse.c's tables)
+ * don't find: the link fails (Debian 12's clang 14), so those get the bit trick instead. */
 #if defined(__x86_64__) && defined(__GLIBC__) && !defined(__POPCNT__) && \
-    ((defined(__clang__) && __clang_major__ >= 14) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 6))
+    ((defined(__clang__) && __clang_major__ >= 18) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 6))
 #define DVT_CPU_CLONES __attribute__((target_clones("popcnt", "default")))
 #define DVT_BUILTIN_POPCOUNT 1
 #else

@@ -5,6 +5,7 @@
 # target for SECONDS into a scratch corpus seeded from tests/fuzz/corpus/<dir>/, and prints the
 # executions and findings. A finding (crash-*, leak-*, timeout-*, oom-* under build/fuzz/findings/
 # TARGET/) means a bug: fix it and copy the input into tests/fuzz/corpus/<dir>/ as a regression.
+# Exit status 1 when the build fails or a target found something new (the suite runs it too).
 # Environment: FUZZ_JOBS (parallel fuzzers for `all`, default 1; at most 2 on a shared machine),
 # FUZZ_NICE (nice level, default 19), FUZZ_ARGS (extra libFuzzer flags), CC (default clang).
 set -euo pipefail
@@ -29,7 +30,12 @@ if [ ! -f "$BUILD/build.ninja" ]; then
     -DDACVOX_BUILD_FUZZERS=ON -DDACVOX_BUILD_TESTS=OFF -DDACVOX_BUILD_CLI=OFF -DDACVOX_BUILD_BENCH=OFF \
     -DDACVOX_BUILD_GPU=OFF -DDACVOX_INSTALL=OFF >/dev/null
 fi
-ninja -C "$BUILD" -j 2 $(printf 'fuzz_%s ' "${SELECTED[@]}") >/dev/null
+# quiet when it builds; its output (ninja prints errors on stdout) when it does not
+if ! out=$(ninja -C "$BUILD" -j 2 $(printf 'fuzz_%s ' "${SELECTED[@]}") 2>&1); then
+  printf '%s\n' "$out" | tail -40 >&2
+  echo "fuzz.sh: building the fuzzers in $BUILD failed" >&2
+  exit 1
+fi
 
 run_one() {  # run_one TARGET: fuzz for the whole time (restarting after a finding), then one summary line
   local t="$1" work="$BUILD/work/$1" found="$BUILD/findings/$1" log="$BUILD/logs/$1.log"
@@ -53,11 +59,17 @@ run_one() {  # run_one TARGET: fuzz for the whole time (restarting after a findi
   local after; after=$(find "$found" -type f | wc -l)
   printf '%-9s %6ss  executions %-10s corpus %-5s new findings %s (total %s in %s)\n' "$t" "$SECONDS_PER_TARGET" \
     "$execs" "$(find "$work" -type f | wc -l)" "$((after - before))" "$after" "$found"
+  [ "$after" -eq "$before" ] || touch "$BUILD/new-findings"
 }
 
 JOBS="${FUZZ_JOBS:-1}"
+rm -f "$BUILD/new-findings"
 for t in "${SELECTED[@]}"; do
   run_one "$t" &
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n; done
 done
 wait
+if [ -e "$BUILD/new-findings" ]; then
+  echo "fuzz.sh: new findings (above): each is a bug" >&2
+  exit 1
+fi

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds with -Werror and runs every test.
-# Also runs the suite once more under ASan + UBSan. Exit status 0 only if everything passed.
+# Also runs the suite once more under ASan + UBSan, then a short fuzz run of clang-built fuzz
+# targets. Exit status 0 only if everything passed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$PWD"
@@ -41,3 +42,10 @@ SWRAST=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
 if [ -f "$SWRAST" ]; then TEST_ENV="LD_PRELOAD=$SWRAST"; fi
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   TEST_ENV="$TEST_ENV" run_suite "$ROOT/build/ci-asan" -DCMAKE_BUILD_TYPE=Debug -DDACVOX_SANITIZE=ON -DDACVOX_BUILD_BENCH=OFF
+
+echo "== fuzz smoke (clang: libFuzzer + ASan + UBSan, fixed seed)"
+# Builds the library and the four fuzz targets with clang, which the suites above (gcc) do not
+# (a clang-only link failure, libdacvox/traverse_shared.h's DVT_CPU_CLONES, once went unseen),
+# then 2000 runs a target from the committed seeds, seed 1; a new finding fails the command
+# (tools/fuzz.sh exits 1).
+FUZZ_JOBS="$JOBS" FUZZ_ARGS="-seed=1 -runs=2000" "$ROOT/tools/fuzz.sh" all 120
