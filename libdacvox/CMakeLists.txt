@@ -25,6 +25,12 @@ if(DACVOX_LIBM)
 endif()
 set_target_properties(dacvox PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME dacvox)
+# A shared library on ELF exports dacvox_* alone (dacvox.map says why).
+get_target_property(DACVOX_LIBRARY_TYPE dacvox TYPE)
+if(DACVOX_LIBRARY_TYPE STREQUAL "SHARED_LIBRARY" AND NOT APPLE AND NOT WIN32)
+  target_link_options(dacvox PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/dacvox.map")
+  set_target_properties(dacvox PROPERTIES LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/dacvox.map")
+endif()
 
 # Internal static library: public API + internal headers (tests, CLI, fuzzers, benchmarks).
 add_library(dacvox_internal STATIC $<TARGET_OBJECTS:dacvox_objects>)
