@@ -416,7 +416,8 @@ static void fill_ratios(bench_row *rows, size_t n)
 /* One thread count and path of one scene on the CPU, every structure in rows (NULL: not traced)
  * taking turns frame by frame, as on the GPU: the warm-up rounds untimed, then the timed ones.
  * A shared machine's load changes within seconds, and taking turns puts it on every structure
- * alike (one structure after the other moved one-thread ratios by up to 1.25x between runs). */
+ * alike (one structure after the other, a model's one-thread ratio moved by up to 1.78x between
+ * runs; in turns by 1.15x at most: docs/PERFORMANCE.md). */
 static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const dacvox_tracer tr[CLI_STRUCTURES],
                    unsigned threads, bench_path path, int shadows, bench_row *rows[CLI_STRUCTURES], uint8_t *rgba)
 {
