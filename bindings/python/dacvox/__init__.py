@@ -12,9 +12,9 @@ Coordinates are MagicaVoxel world cells (z up); voxel (x, y, z) is the unit cube
 Long calls release the GIL. Errors raise dacvox.Error subclasses (see dacvox._errors).
 """
 
-import os
-from pathlib import Path
-from typing import Optional, Union
+import os as _os
+from pathlib import Path as _Path
+from typing import Optional as _Optional, Union as _Union
 
 from ._errors import (
     BlobVersionError,
@@ -60,11 +60,11 @@ __all__ = [
     "CancelledError", "InternalError",
 ]
 
-_HERE = Path(__file__).resolve().parent
+_HERE = _Path(__file__).resolve().parent
 
 
-def read_vox(source: Union[str, "os.PathLike[str]", bytes, bytearray, memoryview],
-             include_hidden: bool = False, frame: Optional[int] = None) -> Scene:
+def read_vox(source: _Union[str, "_os.PathLike[str]", bytes, bytearray, memoryview],
+             include_hidden: bool = False, frame: _Optional[int] = None) -> Scene:
     """Reads a MagicaVoxel .vox scene from a path or from bytes.
 
     include_hidden: put hidden instances into the voxel stream (excluded by default).
@@ -72,7 +72,7 @@ def read_vox(source: Union[str, "os.PathLike[str]", bytes, bytearray, memoryview
     """
     if isinstance(source, (bytes, bytearray, memoryview)):
         return _dacvox.read_vox_bytes(source, include_hidden, frame)
-    return _dacvox.read_vox_file(os.fspath(source), include_hidden, frame)
+    return _dacvox.read_vox_file(_os.fspath(source), include_hidden, frame)
 
 
 def _data_dir(name: str) -> str:

@@ -58,3 +58,13 @@ def test_headers_and_glsl_are_shipped():
     assert os.path.isfile(os.path.join(glsl, "dacvox.glsl"))
     header = open(os.path.join(inc, "dacvox", "dacvox.h"), encoding="utf-8").read()
     assert '#define DACVOX_VERSION_STRING "%s"' % dacvox.__version__ in header
+
+
+def test_public_names_are_all():
+    """The package's public names are exactly __all__ (no stray imports such as typing's), and
+    each is documented."""
+    import dacvox
+    public = {n for n in dir(dacvox) if not n.startswith("_")}
+    assert public == set(dacvox.__all__), (public ^ set(dacvox.__all__))
+    for name in dacvox.__all__:
+        assert getattr(dacvox, name).__doc__, name
