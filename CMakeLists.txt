@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 
-# The version lives in one place: include/dacvox/dacvox.h.
-file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/dacvox/dacvox.h" _dv_ver REGEX "#define DACVOX_VERSION_(MAJOR|MINOR|PATCH) ")
+# The version lives in one place: include/dacvox/base.h.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/dacvox/base.h" _dv_ver REGEX "#define DACVOX_VERSION_(MAJOR|MINOR|PATCH) ")
 foreach(_l ${_dv_ver})
   if(_l MATCHES "#define DACVOX_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)")
     set(_dv_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})

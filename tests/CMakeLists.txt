@@ -26,6 +26,20 @@ foreach(src ${DACVOX_TEST_SOURCES})
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
+# test_headers: one generated file per public header, that header first (header_first.c.in).
+file(GLOB DACVOX_PUBLIC_HEADERS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/dacvox/*.h")
+set(DV_HEADER_LIST "")
+foreach(h ${DACVOX_PUBLIC_HEADERS})
+  get_filename_component(DV_HEADER ${h} NAME_WE)
+  configure_file(header_first.c.in "${CMAKE_CURRENT_BINARY_DIR}/headers/first_${DV_HEADER}.c" @ONLY)
+  target_sources(test_headers PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/headers/first_${DV_HEADER}.c")
+  string(APPEND DV_HEADER_LIST " DV_H(${DV_HEADER})")
+endforeach()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h.in" "#define DV_HEADERS@DV_HEADER_LIST@\n")
+configure_file("${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h" @ONLY)
+target_include_directories(test_headers PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/headers")
+
 # Optional peer: sdsl-lite's dac_vector, compared against our DAC in a C++ test.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdsl" )
   add_subdirectory(sdsl)

@@ -30,7 +30,9 @@
 #ifndef DACVOX_BLOB_H
 #define DACVOX_BLOB_H
 
-#include "dacvox/dacvox.h"
+#include "dacvox/base.h"
+#include "dacvox/build.h"
+#include "dacvox/vox.h"
 
 #ifdef __cplusplus
 extern "C" {

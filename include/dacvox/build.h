@@ -37,7 +37,7 @@
  */
 /* The umbrella header first, outside the guard: it includes this file back, so the declarations
  * below are complete before the headers that use them (dacvox/blob.h), whichever comes first. */
-#include "dacvox/dacvox.h"
+#include "dacvox/base.h"
 
 #ifndef DACVOX_BUILD_H
 #define DACVOX_BUILD_H

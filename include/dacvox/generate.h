@@ -31,7 +31,8 @@
 #ifndef DACVOX_GENERATE_H
 #define DACVOX_GENERATE_H
 
-#include "dacvox/dacvox.h"
+#include "dacvox/base.h"
+#include "dacvox/vox.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -21,7 +21,7 @@
 #ifndef DACVOX_RENDER_H
 #define DACVOX_RENDER_H
 
-#include "dacvox/dacvox.h"
+#include "dacvox/base.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -35,7 +35,7 @@
 #ifndef DACVOX_TRAVERSE_H
 #define DACVOX_TRAVERSE_H
 
-#include "dacvox/dacvox.h"
+#include "dacvox/base.h"
 
 #ifdef __cplusplus
 extern "C" {

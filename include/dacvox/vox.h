@@ -33,7 +33,7 @@
 #ifndef DACVOX_VOX_H
 #define DACVOX_VOX_H
 
-#include "dacvox/dacvox.h"
+#include "dacvox/base.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -93,7 +93,7 @@ class InternalError(Error):
     """A bug in libdacvox (DACVOX_ERROR_INTERNAL): please report it."""
 
 
-# Status code -> class; the extension module raises through this table (values of dacvox.h).
+# Status code -> class; the extension module raises through this table (values of dacvox/base.h).
 _BY_STATUS: Dict[int, Type[Error]] = {
     1: InvalidArgumentError,
     2: OutOfMemory,

@@ -56,7 +56,7 @@ def test_headers_and_glsl_are_shipped():
     inc, glsl = dacvox.get_include(), dacvox.get_glsl_dir()
     assert os.path.isfile(os.path.join(inc, "dacvox", "dacvox.h"))
     assert os.path.isfile(os.path.join(glsl, "dacvox.glsl"))
-    header = open(os.path.join(inc, "dacvox", "dacvox.h"), encoding="utf-8").read()
+    header = open(os.path.join(inc, "dacvox", "base.h"), encoding="utf-8").read()
     assert '#define DACVOX_VERSION_STRING "%s"' % dacvox.__version__ in header
 
 
