@@ -40,6 +40,15 @@ configure_file("${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h.in"
   "${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h" @ONLY)
 target_include_directories(test_headers PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/headers")
 
+# The GLSL include compiles to Vulkan SPIR-V in every specialisation (the GL tests use Mesa).
+find_program(DACVOX_GLSLANG glslangValidator)
+find_program(DACVOX_PYTHON3 python3)
+if(DACVOX_GLSLANG AND DACVOX_PYTHON3 AND CMAKE_HOST_UNIX)
+  add_test(NAME test_glsl_vulkan
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl_vulkan.sh ${CMAKE_CURRENT_BINARY_DIR}/glsl-vulkan)
+  set_tests_properties(test_glsl_vulkan PROPERTIES TIMEOUT 300)
+endif()
+
 # Optional peer: sdsl-lite's dac_vector, compared against our DAC in a C++ test.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdsl" )
   add_subdirectory(sdsl)
