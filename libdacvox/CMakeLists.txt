@@ -8,6 +8,9 @@ target_include_directories(dacvox_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dacvox_objects PRIVATE ${DACVOX_WARNINGS})
+# The CPU traversal rounds as the GPU's does (hits bit-equal, test_gpu_traverse): no fused
+# multiply-adds, whatever -march or -std the CFLAGS carry.
+target_compile_options(dacvox_objects PRIVATE $<$<C_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 target_compile_definitions(dacvox_objects PRIVATE DACVOX_BUILDING)
 set_target_properties(dacvox_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
