@@ -34,7 +34,17 @@ typedef struct dvt_uvec3 {
  * our blob traced 1.10x-1.17x faster here). The traversal counts bits at every descent. Clang
  * before 18 names the ifunc "NAME.ifunc", which callers in other files (traverse.c's tables)
  * don't find: the link fails (Debian 12's clang 14), so those get the bit trick instead. */
-#if defined(__x86_64__) && defined(__GLIBC__) && !defined(__POPCNT__) && \
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define DVT_TSAN 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__) && !defined(DVT_TSAN)
+#define DVT_TSAN 1
+#endif
+/* Not under ThreadSanitizer: the loader runs an ifunc's resolver before TSan's runtime is up,
+ * and the instrumented resolver crashed every program at start (GCC 12). */
+#if defined(__x86_64__) && defined(__GLIBC__) && !defined(__POPCNT__) && !defined(DVT_TSAN) && \
     ((defined(__clang__) && __clang_major__ >= 18) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 6))
 #define DVT_CPU_CLONES __attribute__((target_clones("popcnt", "default")))
 #define DVT_BUILTIN_POPCOUNT 1

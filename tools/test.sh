@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds with -Werror and runs every test.
-# Also runs the suite once more under ASan + UBSan, then a short fuzz run of clang-built fuzz
-# targets. Exit status 0 only if everything passed.
+# Also runs the suite once more under ASan + UBSan, the threaded CPU tests under TSan, then a
+# short fuzz run of clang-built fuzz targets. Exit status 0 only if everything passed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$PWD"
@@ -42,6 +42,22 @@ SWRAST=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
 if [ -f "$SWRAST" ]; then TEST_ENV="LD_PRELOAD=$SWRAST"; fi
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   TEST_ENV="$TEST_ENV" run_suite "$ROOT/build/ci-asan" -DCMAKE_BUILD_TYPE=Debug -DDACVOX_SANITIZE=ON -DDACVOX_BUILD_BENCH=OFF
+
+echo "== ThreadSanitizer (gcc): the CPU renderer's threads"
+# The tests that render and bench on several threads, built with -fsanitize=thread; any report
+# fails them. Skipped, saying so, where TSan itself cannot run (some kernels' address layouts).
+TSAN_TESTS="test_cli_render test_cli_bench test_render_rect test_traverse_api"
+mkdir -p "$ROOT/build"
+if printf 'int main(void) { return 0; }\n' | gcc -x c -fsanitize=thread -o "$ROOT/build/tsan-probe" - &&
+   "$ROOT/build/tsan-probe"; then
+  cmake -S "$ROOT" -B "$ROOT/build/ci-tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDACVOX_WERROR=ON \
+    -DCMAKE_C_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DDACVOX_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$ROOT/build/ci-tsan" -j "$JOBS" --target $TSAN_TESTS
+  (cd "$ROOT/build/ci-tsan" && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j "$JOBS" \
+    -R "^($(echo $TSAN_TESTS | tr ' ' '|'))\$")
+else
+  echo "ThreadSanitizer cannot run on this machine: skipped"
+fi
 
 echo "== fuzz smoke (clang: libFuzzer + ASan + UBSan, fixed seed)"
 # Builds the library and the four fuzz targets with clang, which the suites above (gcc) do not
