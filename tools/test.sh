@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds with -Werror and runs every test.
-# Also runs the suite once more under ASan + UBSan, the threaded CPU tests under TSan, then a
-# short fuzz run of clang-built fuzz targets. Exit status 0 only if everything passed.
+# Also runs the suite once more under ASan + UBSan, once built without GPU support, the
+# threaded CPU tests under TSan, then a short fuzz run of clang-built fuzz targets. Exit status
+# 0 only if everything passed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$PWD"
@@ -42,6 +43,11 @@ SWRAST=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
 if [ -f "$SWRAST" ]; then TEST_ENV="LD_PRELOAD=$SWRAST"; fi
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   TEST_ENV="$TEST_ENV" run_suite "$ROOT/build/ci-asan" -DCMAKE_BUILD_TYPE=Debug -DDACVOX_SANITIZE=ON -DDACVOX_BUILD_BENCH=OFF
+
+echo "== build and test without GPU support (-DDACVOX_BUILD_GPU=OFF, -Werror): GPU tests skip"
+# What a machine without EGL/OSMesa development files builds: the CLI without --gpu, the GPU
+# tests skipping (exit 77). A function used only with the GPU once broke this build.
+run_suite "$ROOT/build/ci-nogpu" -DCMAKE_BUILD_TYPE=Release -DDACVOX_BUILD_GPU=OFF -DDACVOX_BUILD_BENCH=OFF
 
 echo "== ThreadSanitizer (gcc): the CPU renderer's threads"
 # The tests that render and bench on several threads, built with -fsanitize=thread; any report

@@ -326,6 +326,7 @@ static void json_defines(text *t, const char *key, const char *d)
     text_printf(t, "],");
 }
 
+#if defined(DACVOX_CLI_GPU)
 /* "bench: SCENE: our blob's shader for DACVOX_LEAF_KIND 3 DACVOX_DAC_LEVELS 1 ..." */
 static void print_specialization(cli_ctx *ctx, const char *scene, const char *spec)
 {
@@ -333,6 +334,7 @@ static void print_specialization(cli_ctx *ctx, const char *scene, const char *sp
     cli_print_defines(ctx->err, spec, " ", "", " ");
     fputc('\n', ctx->err);
 }
+#endif
 
 static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *rows, size_t n)
 {
