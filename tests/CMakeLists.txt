@@ -35,9 +35,7 @@ foreach(h ${DACVOX_PUBLIC_HEADERS})
   target_sources(test_headers PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/headers/first_${DV_HEADER}.c")
   string(APPEND DV_HEADER_LIST " DV_H(${DV_HEADER})")
 endforeach()
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h.in" "#define DV_HEADERS@DV_HEADER_LIST@\n")
-configure_file("${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h.in"
-  "${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h" @ONLY)
+configure_file(test_headers_list.h.in "${CMAKE_CURRENT_BINARY_DIR}/headers/test_headers_list.h" @ONLY)
 target_include_directories(test_headers PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/headers")
 
 # The GLSL include compiles to Vulkan SPIR-V in every specialisation (the GL tests use Mesa).

@@ -101,28 +101,6 @@ static void cpu_lookup(const target *t, const int32_t *cells, size_t n, uint8_t 
     else CHECK_STATUS(dacvox_trace_lookups(t->tr, cells, n, values, NULL, NULL), DACVOX_OK);
 }
 
-/* The test shader's queries: rays (origin, dir, t_max as float bits) or cells. */
-static void ray_queries(uint32_t *q, const dacvox_ray *rays, size_t n)
-{
-    size_t i;
-    int a;
-    for (i = 0; i < n; i++) {
-        for (a = 0; a < 3; a++) {
-            q[QUERY_WORDS * i + a] = tg_float_bits(rays[i].origin[a]);
-            q[QUERY_WORDS * i + 3 + a] = tg_float_bits(rays[i].dir[a]);
-        }
-        q[QUERY_WORDS * i + 6] = tg_float_bits(rays[i].t_max);
-    }
-}
-
-static void cell_queries(uint32_t *q, const int32_t *cells, size_t n)
-{
-    size_t i;
-    int a;
-    for (i = 0; i < n; i++)
-        for (a = 0; a < 3; a++) q[QUERY_WORDS * i + a] = (uint32_t)cells[3 * i + a];
-}
-
 /* Traces the rays (and looks up the cells) on the GPU and on the CPU and compares. */
 static void compare(gpu_state *g, const target *t, const dacvox_ray *rays, size_t n, const int32_t *cells,
                     size_t num_cells)
@@ -135,7 +113,7 @@ static void compare(gpu_state *g, const target *t, const dacvox_ray *rays, size_
     int a;
     CHECK(q && ans && hits && flags);
     if (!q || !ans || !hits || !flags) goto done;
-    ray_queries(q, rays, n);
+    tg_ray_queries(rays, n, q);
     cpu_first(t, rays, n, hits);
     CHECK(gpu_run(g, t->program, t->words, t->num_words, q, n, 0, ans));
     for (i = 0; i < n; i++) {
@@ -172,7 +150,7 @@ static void compare(gpu_state *g, const target *t, const dacvox_ray *rays, size_
               (unsigned long)bad);
 
     /* lookups */
-    cell_queries(q, cells, num_cells);
+    tg_cell_queries(cells, num_cells, q);
     cpu_lookup(t, cells, num_cells, flags);
     CHECK(gpu_run(g, t->program, t->words, t->num_words, q, num_cells, 2, ans));
     for (i = 0, bad = 0; i < num_cells; i++) bad += ans[ANSWER_WORDS * i] != flags[i];
@@ -208,12 +186,12 @@ static void mismatches(gpu_state *g, const char *scene, const char *layout, cons
                  m == 0 ? (kind + 1) % 5 : kind, m == 1 ? dac - 1 : dac, m == 2 ? 0u : unique);
         p = spec_program(g, wrong);
         if (!p) continue;
-        ray_queries(q, rays, RAYS);
+        tg_ray_queries(rays, RAYS, q);
         CHECK(tg_run(g->gpu, p, words, num_words, q, RAYS, 0, ans));
         for (i = 0; i < RAYS; i++) hits += ans[ANSWER_WORDS * i] != 0;
         CHECK(tg_run(g->gpu, p, words, num_words, q, RAYS, 1, ans));
         for (i = 0; i < RAYS; i++) any += ans[ANSWER_WORDS * i] != 0;
-        cell_queries(q, cells, num_cells);
+        tg_cell_queries(cells, num_cells, q);
         CHECK(tg_run(g->gpu, p, words, num_words, q, num_cells, 2, ans));
         for (i = 0; i < num_cells; i++) found += ans[ANSWER_WORDS * i] != 0;
         CHECK_MSG(hits == 0 && any == 0 && found == 0,

@@ -10,11 +10,19 @@ JOBS="${JOBS:-$(nproc)}"
 
 "$ROOT/tools/setup-debian.sh"
 
-run_suite() {  # run_suite BUILD_DIR CMAKE_ARGS...   (TEST_ENV: extra VAR=value words for ctest)
+# run_suite BUILD_DIR CMAKE_ARGS...   TEST_ENV: extra VAR=value words for ctest; ONLY: test
+# names (space-separated) to build and run instead of all of them
+run_suite() {
   local dir="$1"; shift
+  local targets=() select=()
+  if [ -n "${ONLY:-}" ]; then
+    read -ra targets <<<"$ONLY"
+    select=(-R "^($(echo $ONLY | tr ' ' '|'))\$")
+    targets=(--target "${targets[@]}")
+  fi
   cmake -S "$ROOT" -B "$dir" -G Ninja -DDACVOX_WERROR=ON "$@" >/dev/null
-  cmake --build "$dir" -j "$JOBS"
-  (cd "$dir" && env ${TEST_ENV:-} MESA_SHADER_CACHE_DIR="$dir/mesa-cache" ctest --output-on-failure -j "$JOBS")
+  cmake --build "$dir" -j "$JOBS" "${targets[@]}"
+  (cd "$dir" && env ${TEST_ENV:-} MESA_SHADER_CACHE_DIR="$dir/mesa-cache" ctest --output-on-failure -j "$JOBS" "${select[@]}")
 }
 
 echo "== build and test (gcc, RelWithDebInfo, -Werror, examples)"
@@ -52,15 +60,12 @@ run_suite "$ROOT/build/ci-nogpu" -DCMAKE_BUILD_TYPE=Release -DDACVOX_BUILD_GPU=O
 echo "== ThreadSanitizer (gcc): the CPU renderer's threads"
 # The tests that render and bench on several threads, built with -fsanitize=thread; any report
 # fails them. Skipped, saying so, where TSan itself cannot run (some kernels' address layouts).
-TSAN_TESTS="test_cli_render test_cli_bench test_render_rect test_traverse_api"
 mkdir -p "$ROOT/build"
 if printf 'int main(void) { return 0; }\n' | gcc -x c -fsanitize=thread -o "$ROOT/build/tsan-probe" - &&
    "$ROOT/build/tsan-probe"; then
-  cmake -S "$ROOT" -B "$ROOT/build/ci-tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDACVOX_WERROR=ON \
-    -DCMAKE_C_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DDACVOX_BUILD_BENCH=OFF >/dev/null
-  cmake --build "$ROOT/build/ci-tsan" -j "$JOBS" --target $TSAN_TESTS
-  (cd "$ROOT/build/ci-tsan" && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j "$JOBS" \
-    -R "^($(echo $TSAN_TESTS | tr ' ' '|'))\$")
+  ONLY="test_cli_render test_cli_bench test_render_rect test_traverse_api" TEST_ENV="TSAN_OPTIONS=halt_on_error=1" \
+    run_suite "$ROOT/build/ci-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS=-fsanitize=thread \
+    -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DDACVOX_BUILD_BENCH=OFF
 else
   echo "ThreadSanitizer cannot run on this machine: skipped"
 fi
