@@ -4,6 +4,7 @@
 #include "harness.h"
 
 #include "cli.h"
+#include "cli_render.h"
 
 #include <math.h>
 #include <png.h>
@@ -204,6 +205,13 @@ static void test_trace_bad_lines(void)
     }
     /* Usage errors. */
     {
+        uint32_t w = 0, h = 0;
+        CHECK(cli_parse_size("16384x16384", &w, &h) && w == 16384 && h == 16384);
+        CHECK(cli_parse_size("65536x4096", &w, &h) && w == 65536 && h == 4096);
+        CHECK(!cli_parse_size("65536x4097", &w, &h) && !cli_parse_size("16385x16384", &w, &h));
+        CHECK(!cli_parse_size("0x5", &w, &h) && !cli_parse_size("5x65537", &w, &h) && !cli_parse_size("5x", &w, &h));
+    }
+    {
         const char *a1[2] = {"dacvox", "trace"};
         const char *a2[4] = {"dacvox", "trace", NULL, "--bogus"};
         const char *a3[3] = {"dacvox", "trace", NULL};
@@ -363,9 +371,20 @@ static void test_render_atomic(void)
     }
     /* Usage errors. */
     {
+        uint32_t w = 0, h = 0;
+        CHECK(cli_parse_size("16384x16384", &w, &h) && w == 16384 && h == 16384);
+        CHECK(cli_parse_size("65536x4096", &w, &h) && w == 65536 && h == 4096);
+        CHECK(!cli_parse_size("65536x4097", &w, &h) && !cli_parse_size("16385x16384", &w, &h));
+        CHECK(!cli_parse_size("0x5", &w, &h) && !cli_parse_size("5x65537", &w, &h) && !cli_parse_size("5x", &w, &h));
+    }
+    {
         const char *a[7] = {"dacvox", "render", NULL, "--size", "0x5", "-o", "x.png"};
         a[2] = scene;
         CHECK(run_cli(NULL, 7, a) == 1 && strstr(err_text, "--size"));
+        a[4] = "65536x65536"; /* each side allowed, the total not */
+        CHECK(run_cli(NULL, 7, a) == 1 && strstr(err_text, "pixels"));
+        a[4] = "16385x16384";
+        CHECK(run_cli(NULL, 7, a) == 1 && strstr(err_text, "pixels"));
         a[3] = "--orbit";
         a[4] = "abc";
         CHECK(run_cli(NULL, 7, a) == 1 && strstr(err_text, "--orbit"));

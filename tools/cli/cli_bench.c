@@ -169,7 +169,8 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     for (i = 1; i < argc; i++) {
         const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(s, "--size")) {
-            if (!cli_parse_size(v, &a->width, &a->height)) return cli_fail(ctx, "bench: --size needs WxH");
+            if (!cli_parse_size(v, &a->width, &a->height))
+                return cli_fail(ctx, "bench: --size needs WxH (1..65536 each, at most %lld pixels)", (long long)CLI_MAX_PIXELS);
             i++;
         } else if (!strcmp(s, "--frames")) {
             if (!cli_parse_i64(v, 1, 1000000, &a->frames)) return cli_fail(ctx, "bench: --frames needs 1..1000000");

@@ -42,6 +42,7 @@ int cli_parse_size(const char *s, uint32_t *w, uint32_t *h)
     if (!x) return 0;
     *x = '\0';
     if (!cli_parse_i64(buf, 1, 65536, &a) || !cli_parse_i64(x + 1, 1, 65536, &b)) return 0;
+    if (a * b > CLI_MAX_PIXELS) return 0;
     *w = (uint32_t)a;
     *h = (uint32_t)b;
     return 1;
@@ -80,7 +81,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
             i++;
         } else if (!strcmp(s, "--size")) {
             if (!cli_parse_size(v, &a->width, &a->height))
-                return cli_fail(ctx, "render: --size needs WxH (1..65536 each), e.g. 800x600");
+                return cli_fail(ctx, "render: --size needs WxH (1..65536 each, at most %lld pixels), e.g. 800x600", (long long)CLI_MAX_PIXELS);
             i++;
         } else if (!strcmp(s, "--eye") || !strcmp(s, "--target") || !strcmp(s, "--up")) {
             double *dst = s[2] == 'e' ? a->eye : s[2] == 't' ? a->target : a->up;

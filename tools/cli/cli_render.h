@@ -129,7 +129,10 @@ dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char
 
 /* "x,y,z" -> three finite doubles. 1 on success. */
 int cli_parse_vec3(const char *s, double out[3]);
-/* "WxH" with 1 <= W, H <= 65536. 1 on success. */
+/* At most this many pixels (16384 x 16384: a 1 GiB RGBA image), so that a typo in --size is an
+ * error, not minutes of rendering or a failed multi-GiB allocation. */
+#define CLI_MAX_PIXELS (1LL << 28)
+/* "WxH" with 1 <= W, H <= 65536 and W * H <= CLI_MAX_PIXELS. 1 on success. */
 int cli_parse_size(const char *s, uint32_t *w, uint32_t *h);
 
 /* Subcommands. */
