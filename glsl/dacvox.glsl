@@ -32,7 +32,7 @@
  *   DACVOX_THESIS         trace the 2024 thesis's DAC layout (one DAC over the thesis word array,
  *                         in a header: dv_thesis_trace_build, baseline.h) the same way (benchmarks).
  *
- * Specialisation, optional (dacvox_blob_glsl_defines writes the three lines for a blob): a shader
+ * Specialisation, optional (dacvox_blob_glsl_defines writes the four lines for a blob): a shader
  * compiled for what a blob uses leaves the rest of the code out, and traces faster (on llvmpipe
  * 1.3x-2x; glsl/README.md). A blob that needs more than the shader was compiled for is an empty
  * scene to it: every query misses, lookups answer 0.
@@ -40,6 +40,8 @@
  *                         2 geometry 4^3, 3 colour 2^3, 4 colour 4^3
  *   DACVOX_DAC_LEVELS n   1..8: the most DAC levels any inner level's pointers use (1: plain arrays)
  *   DACVOX_UNIQUE_CHILDREN 0 or 1: whether any inner level has unique children
+ *   DACVOX_INNER_LEVELS n 1..20: the most inner levels of a scene, the per-ray stack's depth
+ *                         (also for DACVOX_SVDAG32 and DACVOX_THESIS buffers)
  *
  * Without DACVOX_BOUNDS_CHECK the blob must have passed dacvox_blob_validate
  * (dacvox_blob_read_file does it): then every read stays inside it and every loop is bounded.
@@ -122,12 +124,16 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #endif
 
 /* Where the step loop keeps the current inner node. The SVDAG32 and thesis readers: in
- * registers, taken back from the stack on a pop; our blob's: read from the stack at every step.
+ * registers, taken back from the stack on a pop; our blob's: read from the stack at every step
+ * (DVT_EXP_STACK_V: in registers, with only node indices on the stack, fetched again on a pop).
  * Each is the faster one for its reader on an H100 (registers: SVDAG32 1.55x-1.65x and thesis
  * 1.05x faster; our blob's three-word node 1.12x slower, side by side: docs/PERFORMANCE.md).
  * The steps, the reads of the scene and the answers are the same either way. */
 #if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS)
 #define DVT_NODE_IN_REGISTERS
+#elif defined(DVT_EXP_STACK_V)
+#define DVT_NODE_IN_REGISTERS
+#define DVT_STACK_V
 #endif
 /* DVT_EXP_* switches below are measurement experiments, off unless defined: glsl/README.md. */
 
@@ -159,8 +165,19 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #endif
 #endif
 
-/* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1): the per-ray stack depth. */
+/* Largest number of inner levels (DACVOX_DAG_MAX_LEVELS - 1), or the DACVOX_INNER_LEVELS a
+ * shader was compiled for: the per-ray stack depth. */
+#ifdef DACVOX_INNER_LEVELS
+#if DACVOX_INNER_LEVELS < 1 || DACVOX_INNER_LEVELS > 20
+#error "dacvox.glsl: DACVOX_INNER_LEVELS is 1..20"
+#endif
+#define DVT_MAX_INNER DVT_U(DACVOX_INNER_LEVELS)
+/* a deeper scene than the stack is an empty scene to this shader */
+#define DVT_FIT_STACK(s) if (s.inner > DVT_MAX_INNER) s.inner = 0u
+#else
 #define DVT_MAX_INNER 20u
+#define DVT_FIT_STACK(s)
+#endif
 /* Words per inner level in the level descriptor table (DVT_LEVEL). */
 #define DVT_LEVEL_WORDS 16u
 
@@ -676,6 +693,7 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.org = dvt_read_ivec3(DVT_BUF_ARG DVT_SVDAG32_ORIGIN);
     s.bmin = dvt_read_ivec3(DVT_BUF_ARG DVT_SVDAG32_BBOX_MIN);
     s.bmax = dvt_read_ivec3(DVT_BUF_ARG DVT_SVDAG32_BBOX_MAX);
+    DVT_FIT_STACK(s);
     return s;
 }
 
@@ -727,6 +745,7 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.org = dvt_read_ivec3(DVT_BUF_ARG DVT_THESIS_ORIGIN);
     s.bmin = dvt_read_ivec3(DVT_BUF_ARG DVT_THESIS_BBOX_MIN);
     s.bmax = dvt_read_ivec3(DVT_BUF_ARG DVT_THESIS_BBOX_MAX);
+    DVT_FIT_STACK(s);
     return s;
 }
 
@@ -807,6 +826,7 @@ DVT_FN dvt_scene dvt_read_scene(DVT_BUF_ONLY_PARAM)
     s.org = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_ORIGIN);
     s.bmin = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_BBOX_MIN);
     s.bmax = dvt_read_ivec3(DVT_BUF_ARG DV_BLOB_HDR_BBOX_MAX);
+    DVT_FIT_STACK(s);
     return s;
 }
 
@@ -1051,10 +1071,14 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_node n;
     dvt_level lv;
     dvt_leaf f;
+#ifdef DVT_STACK_V
+    dvt_uint stack_v[DVT_MAX_INNER];
+#else
     dvt_uint stack_mask[DVT_MAX_INNER];
     dvt_uint stack_a[DVT_MAX_INNER];
+#endif
 #ifndef DACVOX_SVDAG32
-#ifndef DVT_NO_UNIQUE
+#if !defined(DVT_NO_UNIQUE) && !defined(DVT_STACK_V)
     dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
 #endif
 #endif
@@ -1106,6 +1130,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     lm = (1u << s.leaf_log2) - 1u;
     lv = dvt_level_get(DVT_BUF_ARG 0u);
     n = dvt_root(DVT_BUF_ARG lv, s);
+#ifdef DVT_STACK_V
+    stack_v[0] = 0u;
+#else
     stack_mask[0] = n.mask;
 #ifdef DVT_EXP_MASK_REG
     cur_mask = n.mask;
@@ -1114,6 +1141,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 #ifndef DACVOX_SVDAG32
 #ifndef DVT_NO_UNIQUE
     stack_b[0] = n.b;
+#endif
 #endif
 #endif
     f.lo = 0u;
@@ -1194,6 +1222,9 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 if (h > s.leaf_log2) { /* the child is an inner node too */
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
                     n = dvt_fetch_node(DVT_BUF_ARG lv, v);
+#ifdef DVT_STACK_V
+                    stack_v[dp + 1u] = v;
+#else
                     stack_mask[dp + 1u] = n.mask;
 #ifdef DVT_EXP_MASK_REG
                     cur_mask = n.mask;
@@ -1201,6 +1232,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                     stack_a[dp + 1u] = n.a;
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
                     stack_b[dp + 1u] = n.b;
+#endif
 #endif
                 } else {
                     f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
@@ -1237,6 +1269,12 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 #endif
 #ifdef DVT_NODE_IN_REGISTERS
                 dp = s.levels - 1u - h; /* the node there comes back from the stack */
+#ifdef DVT_STACK_V
+                /* fetched again, unless the ray only left a leaf for a sibling (h = leaf_log2
+                 * can only be reached from inside a leaf): n is still their parent */
+                if (h > s.leaf_log2)
+                    n = dvt_fetch_node(DVT_BUF_ARG dvt_level_get(DVT_BUF_ARG dp), stack_v[dp]);
+#else
                 if (h >= s.leaf_log2) {
                     n.mask = stack_mask[dp];
                     n.a = stack_a[dp];
@@ -1244,6 +1282,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                     n.b = stack_b[dp];
 #endif
                 }
+#endif
 #endif
                 size = 1u << h;
                 p.x = p.x & ~(size - 1u);

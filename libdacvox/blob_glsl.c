@@ -1,6 +1,7 @@
 /* The GLSL specialisation of a blob: the #define lines with which glsl/dacvox.glsl compiles a
  * shader for what this blob uses - its leaf kind, its deepest DAC, whether any level has unique
- * children - and leaves the code for the rest out. */
+ * children, how many inner levels its per-ray stack needs - and leaves the code (and the stack
+ * entries) for the rest out. */
 #include "blob_internal.h"
 
 #include <stdio.h>
@@ -29,8 +30,9 @@ dacvox_status dv_blob_glsl_defines(const uint32_t *words, char *text, size_t cap
         if (dv_blob_record(words, k, DV_BLOB_DIR_UNIQUE)) unique = 1;
     }
     n = snprintf(lines, sizeof lines,
-                 "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n",
-                 leaf_kind(words[DV_BLOB_HDR_FLAGS]), dac_levels, unique);
+                 "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n"
+                 "#define DACVOX_INNER_LEVELS %u\n",
+                 leaf_kind(words[DV_BLOB_HDR_FLAGS]), dac_levels, unique, (unsigned)inner);
     if (n < 0 || (size_t)n >= capacity) {
         if (capacity) text[0] = '\0';
         return dv_error(err, DACVOX_ERROR_BUFFER_TOO_SMALL, "text", DACVOX_NO_OFFSET,

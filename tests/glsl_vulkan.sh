@@ -2,8 +2,9 @@
 # test_glsl_vulkan: glsl/dacvox.glsl inside the CLI's render shader compiles to Vulkan SPIR-V
 # (glslangValidator, vulkan1.1, the buffer through the DACVOX_BUFFER accessor macro) for our
 # blob, SVDAG32 and the thesis DAC, and for every specialisation (5 leaf kinds x DAC levels 1, 2,
-# 8 x unique children 0/1), the checked mode (alone and specialised), shared-memory levels and
-# the node in registers. The GL tests compile through Mesa; this is the Vulkan engines' path.
+# 8 x unique children 0/1), the stack depth (our blob at 1 and 20 inner levels, the baselines at
+# 1), the checked mode (alone and specialised), shared-memory levels, the node in registers and
+# the stack of node indices. The GL tests compile through Mesa; this is the Vulkan engines' path.
 #   tests/glsl_vulkan.sh OUTDIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -11,7 +12,12 @@ out=${1:?usage: glsl_vulkan.sh OUTDIR}
 rm -rf "$out"
 specs=(checked=DACVOX_BOUNDS_CHECK shared=DACVOX_SHARED_LEVELS regs=DVT_NODE_IN_REGISTERS
        checked_spec=DACVOX_BOUNDS_CHECK,DACVOX_LEAF_KIND=3,DACVOX_DAC_LEVELS=2,DACVOX_UNIQUE_CHILDREN=1
-       regs_spec=DVT_NODE_IN_REGISTERS,DACVOX_LEAF_KIND=3,DACVOX_DAC_LEVELS=1,DACVOX_UNIQUE_CHILDREN=0)
+       regs_spec=DVT_NODE_IN_REGISTERS,DACVOX_LEAF_KIND=3,DACVOX_DAC_LEVELS=1,DACVOX_UNIQUE_CHILDREN=0
+       stackv=DVT_EXP_STACK_V
+       stackv_spec=DVT_EXP_STACK_V,DACVOX_LEAF_KIND=3,DACVOX_DAC_LEVELS=2,DACVOX_UNIQUE_CHILDREN=1,DACVOX_INNER_LEVELS=6
+       depth1=DACVOX_LEAF_KIND=1,DACVOX_DAC_LEVELS=1,DACVOX_UNIQUE_CHILDREN=0,DACVOX_INNER_LEVELS=1
+       depth20=DACVOX_BOUNDS_CHECK,DACVOX_LEAF_KIND=4,DACVOX_DAC_LEVELS=8,DACVOX_UNIQUE_CHILDREN=1,DACVOX_INNER_LEVELS=20
+       svdag32_depth=DACVOX_SVDAG32,DACVOX_INNER_LEVELS=1 thesis_depth=DACVOX_THESIS,DACVOX_INNER_LEVELS=1)
 for k in 0 1 2 3 4; do
   for d in 1 2 8; do
     for u in 0 1; do specs+=("k${k}_d${d}_u${u}=DACVOX_LEAF_KIND=$k,DACVOX_DAC_LEVELS=$d,DACVOX_UNIQUE_CHILDREN=$u"); done

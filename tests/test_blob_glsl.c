@@ -1,6 +1,6 @@
-/* dacvox_blob_glsl_defines: the leaf kind of each layout, the deepest DAC and unique children as
- * the encoder chose them, the buffer-size contract, and errors on bad blobs. (test_gpu_traverse
- * traces every layout with these defines, and with less, through Mesa.) */
+/* dacvox_blob_glsl_defines: the leaf kind of each layout, the deepest DAC, unique children and the
+ * inner levels as the encoder chose them, the buffer-size contract, and errors on bad blobs.
+ * (test_gpu_traverse traces every layout with these defines, and with less, through Mesa.) */
 #include "harness.h"
 #include "test_blob_common.h"
 
@@ -23,23 +23,23 @@ static const layout LAYOUTS[] = {
     {"colour 4^3", 0, 4, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO, 4},
 };
 
-/* The three numbers of the defines text; 0 when it is not exactly the three lines. */
-static int parse(const char *text, unsigned *kind, unsigned *dac, unsigned *unique)
+/* The four numbers of the defines text; 0 when it is not exactly the four lines. */
+#define DEFINES_FORMAT                                                                                                 \
+    "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n"                   \
+    "#define DACVOX_INNER_LEVELS %u\n"
+static int parse(const char *text, unsigned *kind, unsigned *dac, unsigned *unique, unsigned *inner)
 {
     char again[DACVOX_GLSL_DEFINES_SIZE];
-    if (sscanf(text, "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u", kind,
-               dac, unique) != 3)
-        return 0;
-    snprintf(again, sizeof again,
-             "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n", *kind,
-             *dac, *unique);
+    if (sscanf(text, DEFINES_FORMAT, kind, dac, unique, inner) != 4) return 0;
+    snprintf(again, sizeof again, DEFINES_FORMAT, *kind, *dac, *unique, *inner);
     return strcmp(again, text) == 0;
 }
 
 static void check_layouts(const dacvox_voxel *v, size_t n)
 {
     size_t i;
-    int saw_dac = 0, saw_unique = 0, saw_no_unique = 0;
+    int saw_dac = 0, saw_unique = 0, saw_no_unique = 0, depths = 0;
+    int saw_inner[21] = {0};
     for (i = 0; i < sizeof LAYOUTS / sizeof LAYOUTS[0]; i++) {
         const layout *lo = &LAYOUTS[i];
         dacvox_blob_options o;
@@ -47,7 +47,7 @@ static void check_layouts(const dacvox_voxel *v, size_t n)
         uint32_t *w = NULL;
         size_t nw = 0, k;
         char text[DACVOX_GLSL_DEFINES_SIZE];
-        unsigned kind = 99, dac = 99, unique = 99, want_dac = 1, want_unique = 0;
+        unsigned kind = 99, dac = 99, unique = 99, inner = 99, want_dac = 1, want_unique = 0;
         dacvox_blob_options_defaults(&o);
         o.force_dac = lo->force_dac;
         o.unique_children = lo->unique_children;
@@ -60,7 +60,9 @@ static void check_layouts(const dacvox_voxel *v, size_t n)
             if (st.level[k].unique) want_unique = 1;
         }
         CHECK_STATUS(dacvox_blob_glsl_defines(w, nw, text, sizeof text, NULL), DACVOX_OK);
-        CHECK_MSG(parse(text, &kind, &dac, &unique), "%s: defines text '%s'", lo->name, text);
+        CHECK_MSG(parse(text, &kind, &dac, &unique, &inner), "%s: defines text '%s'", lo->name, text);
+        CHECK_MSG(inner == st.inner_levels, "%s: inner levels %u, the blob has %u", lo->name, inner, st.inner_levels);
+        saw_inner[inner < 21 ? inner : 0] = 1;
         CHECK_MSG(kind == lo->kind, "%s: leaf kind %u, expected %u", lo->name, kind, lo->kind);
         CHECK_MSG(dac == want_dac, "%s: DAC levels %u, the levels use %u", lo->name, dac, want_dac);
         CHECK_MSG(unique == want_unique, "%s: unique children %u, expected %u", lo->name, unique, want_unique);
@@ -92,7 +94,8 @@ static void check_layouts(const dacvox_voxel *v, size_t n)
         dacvox_free(NULL, w);
     }
     /* the layouts above must reach every value, else this test proves less than it says */
-    CHECK(saw_dac && saw_unique && saw_no_unique);
+    for (i = 1; i < 21; i++) depths += saw_inner[i];
+    CHECK(saw_dac && saw_unique && saw_no_unique && depths >= 2 && !saw_inner[0]);
 }
 
 int main(void)

@@ -7,10 +7,11 @@
  * (DACVOX_SHARED_LEVELS), the SVDAG32 baseline (DACVOX_SVDAG32), the thesis DAC baseline
  * (DACVOX_THESIS: every ray's hit equal to the CPU thesis mode's), any-hit queries and point
  * lookups. Every blob is also traced by a shader specialised for it (dacvox_blob_glsl_defines),
- * alone and with the benchmark switch DVT_NODE_IN_REGISTERS,
- * and must be an empty scene to shaders specialised for less than it uses (another leaf kind,
- * fewer DAC levels, no unique children). Skips (77) only when no OpenGL 4.3 context can be
- * created at all. */
+ * alone and with the benchmark switches DVT_NODE_IN_REGISTERS and DVT_EXP_STACK_V, the
+ * baselines by shaders whose stack has exactly their inner levels (DACVOX_INNER_LEVELS), and each
+ * must be an empty scene to shaders specialised for less than it uses (another leaf kind, fewer
+ * DAC levels, no unique children, one inner level fewer). Skips (77) only when no OpenGL 4.3
+ * context can be created at all. */
 #include "dacvox/traverse.h"
 #include "harness.h"
 #include "test_traverse_ref.h"
@@ -25,10 +26,22 @@ int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (n
 
 #define RAYS 10000
 
-enum { BLOB, BLOB_SHARED, BLOB_EXP, BLOB_SPEC, BLOB_SPEC_REGS, SVDAG32, THESIS, PROGRAMS };
-static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",    "blob, shared-memory levels", "blob, experimental switches",
-                                                    "blob, specialised", "blob, specialised, node in registers",
-                                                    "svdag32", "thesis DAC"};
+enum {
+    BLOB, BLOB_SHARED, BLOB_EXP, BLOB_SPEC, BLOB_SPEC_REGS, BLOB_SPEC_STACK_V, SVDAG32, THESIS, SVDAG32_DEPTH,
+    THESIS_DEPTH, PROGRAMS
+};
+/* the programs from BLOB_SPEC on but SVDAG32 and THESIS are set per blob (spec_program) */
+#define PER_BLOB(p) ((p) >= BLOB_SPEC && (p) != SVDAG32 && (p) != THESIS)
+static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",
+                                                    "blob, shared-memory levels",
+                                                    "blob, experimental switches",
+                                                    "blob, specialised",
+                                                    "blob, specialised, node in registers",
+                                                    "blob, specialised, stack of node indices",
+                                                    "svdag32",
+                                                    "thesis DAC",
+                                                    "svdag32, stack of its depth",
+                                                    "thesis DAC, stack of its depth"};
 /* BLOB_EXP: every DVT_EXP_* switch of glsl/dacvox.glsl at once (docs/PERFORMANCE.md: each is
  * timed alone on a card by bench/device_ab.sh; here each must give the CPU's answers) */
 static const char *const PROGRAM_DEFINES[PROGRAMS] = {
@@ -36,14 +49,15 @@ static const char *const PROGRAM_DEFINES[PROGRAMS] = {
     "#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n#define DVT_EXP_REC_CONST 1\n"
     "#define DVT_EXP_C2_BYTES 1\n#define DVT_EXP_FIELD2 1\n#define DVT_EXP_CHILD_SELECT 1\n",
     NULL /* BLOB_SPEC: per blob, spec_program */, NULL /* BLOB_SPEC_REGS: the same + DVT_NODE_IN_REGISTERS */,
-    "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n"};
+    NULL /* BLOB_SPEC_STACK_V: the same + DVT_EXP_STACK_V */, "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n",
+    NULL /* SVDAG32_DEPTH: + DACVOX_INNER_LEVELS */, NULL /* THESIS_DEPTH: likewise */};
 
 /* Specialised programs, compiled once per set of defines. */
-#define SPEC_CACHE 48
+#define SPEC_CACHE 96
 
 typedef struct gpu_state {
     dacvox_gpu *gpu;
-    dacvox_gpu_program *program[PROGRAMS]; /* [BLOB_SPEC], [BLOB_SPEC_REGS]: the blob's, set per blob */
+    dacvox_gpu_program *program[PROGRAMS]; /* PER_BLOB ones: the blob's, set per blob */
     char spec_defines[SPEC_CACHE][2 * DACVOX_GLSL_DEFINES_SIZE];
     dacvox_gpu_program *spec[SPEC_CACHE];
     int specs;
@@ -163,29 +177,22 @@ done:
     free(flags);
 }
 
-/* Shaders specialised for less than the blob uses (each of the three lines of spec changed so
- * that the blob no longer fits): every first hit, any hit and lookup must miss. */
-static void mismatches(gpu_state *g, const char *scene, const char *layout, const char *spec, const uint32_t *words,
-                       size_t num_words, const dacvox_ray *rays, const int32_t *cells, size_t num_cells)
+#define SPEC_FORMAT                                                                                                    \
+    "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n"                   \
+    "#define DACVOX_INNER_LEVELS %u\n"
+
+/* A shader that does not fit the words (specialised for less than they use): every first hit,
+ * any hit and lookup must miss. */
+static void expect_empty(gpu_state *g, const char *defines, const char *scene, const char *layout, const char *why,
+                         const uint32_t *words, size_t num_words, const dacvox_ray *rays, const int32_t *cells,
+                         size_t num_cells)
 {
-    unsigned kind, dac, unique, m;
     uint32_t *q = (uint32_t *)calloc((RAYS > num_cells ? RAYS : num_cells) * QUERY_WORDS, 4);
     uint32_t *ans = (uint32_t *)calloc((RAYS > num_cells ? RAYS : num_cells) * ANSWER_WORDS, 4);
-    size_t i;
-    CHECK(sscanf(spec, "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u",
-                 &kind, &dac, &unique) == 3);
+    dacvox_gpu_program *p = spec_program(g, defines);
+    size_t i, hits = 0, any = 0, found = 0;
     CHECK(q && ans);
-    if (!q || !ans) goto done;
-    for (m = 0; m < 3; m++) {
-        char wrong[DACVOX_GLSL_DEFINES_SIZE];
-        dacvox_gpu_program *p;
-        size_t hits = 0, any = 0, found = 0;
-        if ((m == 1 && dac < 2) || (m == 2 && !unique)) continue; /* nothing less to compile for */
-        snprintf(wrong, sizeof wrong,
-                 "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n",
-                 m == 0 ? (kind + 1) % 5 : kind, m == 1 ? dac - 1 : dac, m == 2 ? 0u : unique);
-        p = spec_program(g, wrong);
-        if (!p) continue;
+    if (q && ans && p) {
         tg_ray_queries(rays, RAYS, q);
         CHECK(tg_run(g->gpu, p, words, num_words, q, RAYS, 0, ans));
         for (i = 0; i < RAYS; i++) hits += ans[ANSWER_WORDS * i] != 0;
@@ -196,13 +203,45 @@ static void mismatches(gpu_state *g, const char *scene, const char *layout, cons
         for (i = 0; i < num_cells; i++) found += ans[ANSWER_WORDS * i] != 0;
         CHECK_MSG(hits == 0 && any == 0 && found == 0,
                   "%s / %s: a shader specialised for less (%s) answered %lu first hits, %lu any hits, %lu lookups",
-                  scene, layout, m == 0 ? "another leaf kind" : m == 1 ? "fewer DAC levels" : "no unique children",
-                  (unsigned long)hits, (unsigned long)any, (unsigned long)found);
+                  scene, layout, why, (unsigned long)hits, (unsigned long)any, (unsigned long)found);
         g->mismatch_rays += RAYS;
     }
-done:
     free(q);
     free(ans);
+}
+
+/* Shaders specialised for less than the blob uses (each of the four lines of spec changed so
+ * that the blob no longer fits). */
+static void mismatches(gpu_state *g, const char *scene, const char *layout, const char *spec, const uint32_t *words,
+                       size_t num_words, const dacvox_ray *rays, const int32_t *cells, size_t num_cells)
+{
+    static const char *const WHY[4] = {"another leaf kind", "fewer DAC levels", "no unique children",
+                                       "one inner level fewer"};
+    unsigned kind, dac, unique, inner, m;
+    CHECK(sscanf(spec, SPEC_FORMAT, &kind, &dac, &unique, &inner) == 4);
+    for (m = 0; m < 4; m++) {
+        char wrong[DACVOX_GLSL_DEFINES_SIZE];
+        if ((m == 1 && dac < 2) || (m == 2 && !unique) || (m == 3 && inner < 2)) continue; /* nothing less */
+        snprintf(wrong, sizeof wrong, SPEC_FORMAT, m == 0 ? (kind + 1) % 5 : kind, m == 1 ? dac - 1 : dac,
+                 m == 2 ? 0u : unique, m == 3 ? inner - 1 : inner);
+        expect_empty(g, wrong, scene, layout, WHY[m], words, num_words, rays, cells, num_cells);
+    }
+}
+
+/* A baseline (SVDAG32 or thesis DAC: define) traced by a shader whose stack has its `inner`
+ * levels, against the CPU; one level fewer is an empty scene. */
+static void baseline_depth(gpu_state *g, target *t, int program, const char *define, uint32_t inner,
+                           const dacvox_ray *rays, const int32_t *cells, size_t num_cells)
+{
+    char defines[96];
+    snprintf(defines, sizeof defines, "%s#define DACVOX_INNER_LEVELS %u\n", define, (unsigned)inner);
+    g->program[program] = spec_program(g, defines);
+    t->program = program;
+    compare(g, t, rays, RAYS, cells, num_cells);
+    if (inner < 2) return;
+    snprintf(defines, sizeof defines, "%s#define DACVOX_INNER_LEVELS %u\n", define, (unsigned)inner - 1u);
+    expect_empty(g, defines, t->scene, t->layout, "one inner level fewer", t->words, t->num_words, rays, cells,
+                 num_cells);
 }
 
 /* The layouts traced on the GPU (a subset of TT_VARIANTS, llvmpipe being slow). */
@@ -284,15 +323,18 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         CHECK_STATUS(dacvox_blob_glsl_defines(words, num, spec, sizeof spec, NULL), DACVOX_OK);
         g->program[BLOB_SPEC] = spec_program(g, spec);
         {
-            /* the benchmark switch that keeps the current node in registers (bench/device_variants.txt) */
+            /* the benchmark switches that keep the current node in registers, and with it only
+             * node indices on the stack (bench/device_variants.txt) */
             char regs[2 * DACVOX_GLSL_DEFINES_SIZE];
             snprintf(regs, sizeof regs, "#define DVT_NODE_IN_REGISTERS 1\n%s", spec);
             g->program[BLOB_SPEC_REGS] = spec_program(g, regs);
+            snprintf(regs, sizeof regs, "#define DVT_EXP_STACK_V 1\n%s", spec);
+            g->program[BLOB_SPEC_STACK_V] = spec_program(g, regs);
         }
         g->saw_deep_dac |= strstr(spec, "DACVOX_DAC_LEVELS 1\n") == NULL;
         g->saw_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 1\n") != NULL;
         g->saw_no_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 0\n") != NULL;
-        for (p = BLOB; p <= BLOB_SPEC_REGS; p++) {
+        for (p = BLOB; p <= BLOB_SPEC_STACK_V; p++) {
             if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
             memset(&t, 0, sizeof t);
             t.scene = name;
@@ -320,6 +362,8 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         t.num_words = sv.word_count;
         t.sv = &sv;
         compare(g, &t, rays, RAYS, cells, num_cells);
+        baseline_depth(g, &t, SVDAG32_DEPTH, "#define DACVOX_SVDAG32 1\n", sv.words[DV_SVDAG32_LEAF_DEPTH], rays, cells,
+                       num_cells);
         dv_svdag32_free(&sv);
     }
     {
@@ -336,6 +380,8 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         t.num_words = th.word_count;
         t.th = &th;
         compare(g, &t, rays, RAYS, cells, num_cells);
+        baseline_depth(g, &t, THESIS_DEPTH, "#define DACVOX_THESIS 1\n", th.words[DV_THESIS_TRACE_LEVELS] - 1u, rays,
+                       cells, num_cells);
         dv_thesis_trace_free(&th);
     }
     printf("%-40s %8lu voxels: compared\n", name, (unsigned long)n);
@@ -419,7 +465,7 @@ int main(void)
                   "the specialised shaders must include a DAC deeper than 1 and both unique settings");
     }
     for (p = 0; p < PROGRAMS; p++)
-        if (p != BLOB_SPEC && p != BLOB_SPEC_REGS) dacvox_gpu_program_destroy(g.program[p]);
+        if (!PER_BLOB(p)) dacvox_gpu_program_destroy(g.program[p]);
     for (p = 0; p < g.specs; p++) dacvox_gpu_program_destroy(g.spec[p]);
     dacvox_gpu_destroy(g.gpu);
     return tu_finish("test_gpu_traverse");

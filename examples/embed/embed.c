@@ -43,7 +43,7 @@ int main(int argc, char **argv)
     dacvox_hit hit;
     float origin[3], dir[3] = {0.0f, 0.0f, -1.0f};
     char line[128] = "", defines[DACVOX_GLSL_DEFINES_SIZE];
-    unsigned spec[3];
+    unsigned spec[4];
     FILE *f;
     size_t len = argc > 1 ? strlen(argv[1]) : 0;
 
@@ -66,7 +66,7 @@ int main(int argc, char **argv)
     }
 
     /* 2. The GPU side: the blob is the buffer, byte for byte; the shaders #include this file,
-     *    after the three #define lines that compile it for what this blob uses. */
+     *    after the four #define lines that compile it for what this blob uses. */
     f = fopen(DACVOX_GLSL_DIR "/dacvox.glsl", "r");
     if (!f || !fgets(line, sizeof line, f)) {
         fprintf(stderr, "embed_c: no traversal include in %s\n", DACVOX_GLSL_DIR);
@@ -74,8 +74,10 @@ int main(int argc, char **argv)
     }
     fclose(f);
     if (dacvox_blob_glsl_defines(words, num_words, defines, sizeof defines, &err) != DACVOX_OK) return fail(&err);
-    if (sscanf(defines, "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u", &spec[0],
-               &spec[1], &spec[2]) != 3)
+    if (sscanf(defines,
+               "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n"
+               "#define DACVOX_INNER_LEVELS %u",
+               &spec[0], &spec[1], &spec[2], &spec[3]) != 4)
         return 1;
 
     /* 3. The CPU side: the same blob answers a picking ray straight down through the box centre. */
@@ -87,10 +89,10 @@ int main(int argc, char **argv)
     origin[2] = (float)stats.bbox_max[2] + 10.0f;
     if (!dacvox_trace_first_hit(&tr, origin, dir, 1e30f, &hit)) memset(&hit, 0, sizeof hit);
 
-    printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, include ok, shader for %u %u %u\n",
+    printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, include ok, shader for %u %u %u %u\n",
            (unsigned long)(num_words * 4), engine_upload_checksum(words, num_words * 4),
            (unsigned long long)stats.voxels, (int)hit.cell[0], (int)hit.cell[1], (int)hit.cell[2],
-           (unsigned)hit.color, spec[0], spec[1], spec[2]);
+           (unsigned)hit.color, spec[0], spec[1], spec[2], spec[3]);
     dacvox_free(NULL, words);
     return 0;
 }

@@ -35,9 +35,10 @@ int main(int argc, char **argv)
         if (!std::ifstream(DACVOX_GLSL_DIR "/dacvox.glsl")) throw std::runtime_error("no traversal include in " DACVOX_GLSL_DIR);
         // the lines to put before the include in the engine's shader
         std::string defines = blob.glsl_defines();
-        unsigned spec[3];
-        if (std::sscanf(defines.c_str(), "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u",
-                        &spec[0], &spec[1], &spec[2]) != 3)
+        unsigned spec[4];
+        if (std::sscanf(defines.c_str(), "#define DACVOX_LEAF_KIND %u\n#define DACVOX_DAC_LEVELS %u\n#define DACVOX_UNIQUE_CHILDREN %u\n"
+                        "#define DACVOX_INNER_LEVELS %u",
+                        &spec[0], &spec[1], &spec[2], &spec[3]) != 4)
             throw std::runtime_error("unexpected shader defines: " + defines);
         dacvox_blob_stats st = blob.stats();
         dacvox_traversal tr;
@@ -48,10 +49,10 @@ int main(int argc, char **argv)
         float dir[3] = {0.0f, 0.0f, -1.0f};
         dacvox_hit hit{};
         dacvox_trace_first_hit(&tr, origin, dir, 1e30f, &hit);
-        std::printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, include ok, shader for %u %u %u\n",
+        std::printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, include ok, shader for %u %u %u %u\n",
                     static_cast<unsigned long>(blob.bytes()), engine_upload_checksum(blob.data(), blob.bytes()),
                     static_cast<unsigned long long>(st.voxels), int(hit.cell[0]), int(hit.cell[1]), int(hit.cell[2]),
-                    unsigned(hit.color), spec[0], spec[1], spec[2]);
+                    unsigned(hit.color), spec[0], spec[1], spec[2], spec[3]);
         return 0;
     } catch (const dacvox::error &e) {
         std::fprintf(stderr, "embed_cpp: %s\n", e.what());

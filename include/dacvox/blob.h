@@ -180,10 +180,11 @@ DACVOX_API dacvox_status dacvox_blob_get_stats(const uint32_t *words, size_t num
                                            dacvox_error *err);
 
 /* The GLSL specialisation of a blob (glsl/README.md, "Specialising the shader"): writes into
- * text the NUL-terminated #define lines of DACVOX_LEAF_KIND, DACVOX_DAC_LEVELS and
- * DACVOX_UNIQUE_CHILDREN for what this blob uses. Put them before glsl/dacvox.glsl: the shader
- * then leaves out the code for leaf kinds, DAC depths and unique children the blob does not
- * have, and traces faster; blobs that need more are empty scenes to it. Validates the blob
+ * text the NUL-terminated #define lines of DACVOX_LEAF_KIND, DACVOX_DAC_LEVELS,
+ * DACVOX_UNIQUE_CHILDREN and DACVOX_INNER_LEVELS for what this blob uses. Put them before
+ * glsl/dacvox.glsl: the shader then leaves out the code for leaf kinds, DAC depths and unique
+ * children the blob does not have, sizes its per-ray stack for the blob's inner levels, and
+ * traces faster; blobs that need more are empty scenes to it. Validates the blob
  * first (its status and *err on failure); BUFFER_TOO_SMALL when the lines do not fit capacity
  * bytes (DACVOX_GLSL_DEFINES_SIZE always suffices). text is "" on any failure. */
 #define DACVOX_GLSL_DEFINES_SIZE 128

@@ -199,7 +199,7 @@ const char *cli_gpu_specialization(const cli_gpu *g, cli_structure which) { retu
 /* Our blob's program gets the caller's switches (e.g. --define DACVOX_SHARED_LEVELS copies the
  * per-level descriptors into shared memory per work group, which ran 1.3x to 2.4x slower on an
  * H200 than reading them from the blob: docs/PERFORMANCE.md) and spec, the blob's specialisation
- * ("" for the baselines and generic shaders); compiled again when spec changes. */
+ * (for the baselines their stack depth; "" for generic shaders); compiled again when spec changes. */
 static dacvox_status program_for(cli_gpu *g, cli_structure which, const char *spec, dacvox_error *err)
 {
     const char *defines = which == CLI_SVDAG32 ? "#define DACVOX_SVDAG32 1\n"
@@ -230,17 +230,24 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
     size_t n, i;
     char spec[DACVOX_GLSL_DEFINES_SIZE] = "";
     dacvox_status st = DACVOX_OK;
+    if (which == CLI_SVDAG32 && !s->have_svdag32)
+        return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no SVDAG32 baseline was built");
+    if (which == CLI_THESIS && !s->have_thesis)
+        return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no thesis DAC baseline was built");
     if ((which == CLI_OURS || which == CLI_VARIANT) && !g->generic[which])
         st = dv_blob_glsl_defines(s->words, spec, sizeof spec, err); /* validated at the scene's load */
+    else if (which != CLI_OURS && which != CLI_VARIANT && !g->generic[CLI_OURS])
+        /* a baseline's stack gets its scene's depth whenever our blob's does: like for like */
+        snprintf(spec, sizeof spec, "#define DACVOX_INNER_LEVELS %u\n",
+                 (unsigned)(which == CLI_SVDAG32 ? s->svdag32.words[DV_SVDAG32_LEAF_DEPTH]
+                                                 : s->thesis.words[DV_THESIS_TRACE_LEVELS] - 1u));
     if (st == DACVOX_OK) st = program_for(g, which, spec, err);
     if (st != DACVOX_OK) return st;
     if (which == CLI_SVDAG32) {
-        if (!s->have_svdag32) return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no SVDAG32 baseline was built");
         words = s->svdag32.words;
         n = s->svdag32.word_count;
         dacvox_tracer_blob(&tr, NULL);
     } else if (which == CLI_THESIS) {
-        if (!s->have_thesis) return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no thesis DAC baseline was built");
         words = s->thesis.words;
         n = s->thesis.word_count;
         dacvox_tracer_blob(&tr, &s->traversal); /* the blob's palette, as on the CPU */

@@ -86,7 +86,8 @@ def test_info_of_a_vox(tmp_path):
 def test_glsl_defines(options, kind):
     blob = dacvox.build(dacvox.generate("terrain", size=40), **options)
     defines = blob.stats()["glsl_defines"]
-    assert list(defines) == ["DACVOX_LEAF_KIND", "DACVOX_DAC_LEVELS", "DACVOX_UNIQUE_CHILDREN"]
+    assert list(defines) == ["DACVOX_LEAF_KIND", "DACVOX_DAC_LEVELS", "DACVOX_UNIQUE_CHILDREN", "DACVOX_INNER_LEVELS"]
+    assert defines["DACVOX_INNER_LEVELS"] == blob.stats()["inner_levels"]
     assert defines["DACVOX_LEAF_KIND"] == kind
     assert 1 <= defines["DACVOX_DAC_LEVELS"] <= 8 and defines["DACVOX_UNIQUE_CHILDREN"] in (0, 1)
     assert blob.glsl_defines() == "".join("#define %s %d\n" % kv for kv in defines.items())
