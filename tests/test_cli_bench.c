@@ -3,8 +3,9 @@
  * cameras), and ours' rows carry both ratios, equal to the quotients of the Mrays/s columns; the
  * JSON has the same rows; with two thread counts, paths and ray kinds the structures take turns
  * (same rays and hits per device, path and ray kind; warm-up not counted); --no-baseline leaves
- * ours alone; --warmup-seconds out of range and --variant without --gpu are refused; a blob too
- * big to decode gets no baseline, with a hint. */
+ * ours alone; --warmup-seconds out of range and --variant without --gpu are refused; a blob of
+ * more cells than a decode may hold (2^25) gets its baselines from its cubes, the same as the
+ * generated scene's. */
 #include "harness.h"
 
 #include "cli_capture.h"
@@ -201,26 +202,75 @@ static void warmup_seconds(void)
     }
 }
 
-/* A .dacvox of more cells than the decoder's limit (gen:sphere:404, 34.5 M) has no baselines,
- * which are built from its cells: bench names the limit and --no-baseline, and with
- * --no-baseline it times the blob. */
+/* A .dacvox of more cells than dacvox_blob_decode_voxels' default limit (gen:sphere:404, 34.5 M):
+ * its baselines are rebuilt from its cubes (dacvox_blob_decode_cube), so bench gives the rows of
+ * the generated scene, with the same hits; --no-baseline times the blob alone. */
 static void big_blob(void)
 {
-    const char *path = tu_tmp_path("big.dacvox");
-    const char *conv[] = {"convert", "gen:sphere:404", path, NULL};
-    const char *args[] = {"bench", path, "--size", "8x8", "--frames", "1", "--paths", "orbit", "--rays",
-                          "primary", "--cpu", "1", NULL, NULL};
+    char path[512], csv_blob[512], csv_gen[512];
+    const char *conv[] = {"convert", "gen:sphere:404", NULL, NULL};
+    const char *args[] = {"bench", NULL, "--size", "16x16", "--frames", "1", "--paths", "orbit", "--rays",
+                          "primary", "--cpu", "1", "--csv", NULL, NULL, NULL};
     char *out = NULL, *err = NULL;
+    row a[4], b[4];
+    int na, nb, i;
+    snprintf(path, sizeof path, "%s", tu_tmp_path("big.dacvox"));
+    snprintf(csv_blob, sizeof csv_blob, "%s", tu_tmp_path("big_blob.csv"));
+    snprintf(csv_gen, sizeof csv_gen, "%s", tu_tmp_path("big_gen.csv"));
+    conv[2] = path;
     CHECK_MSG(run(&out, &err, conv) == 0, "convert: %s", err);
     free(out);
     free(err);
+    args[1] = path;
+    args[13] = csv_blob;
+    CHECK_MSG(run(&out, &err, args) == 0, "bench of a big blob: %s", err);
+    free(out);
+    free(err);
+    args[1] = "gen:sphere:404";
+    args[13] = csv_gen;
+    CHECK_MSG(run(&out, &err, args) == 0, "bench gen:sphere:404: %s", err);
+    free(out);
+    free(err);
+    na = read_rows(csv_blob, a, 4);
+    nb = read_rows(csv_gen, b, 4);
+    CHECK_MSG(na == 3 && nb == 3, "%d rows for the blob, %d for the generated scene", na, nb);
+    for (i = 0; i < na && i < nb; i++)
+        CHECK_MSG(!strcmp(a[i].structure, b[i].structure) && a[i].hits == b[i].hits && a[i].hits == a[0].hits &&
+                      a[i].hits > 0,
+                  "row %d: %s %llu hits from the blob, %s %llu from the generated scene", i, a[i].structure,
+                  a[i].hits, b[i].structure, b[i].hits);
+    args[1] = path;
+    args[12] = "--no-baseline";
+    args[13] = NULL;
+    CHECK_MSG(run(&out, &err, args) == 0 && strstr(out, "ours") != NULL && strstr(out, "svdag32") == NULL, "%s", err);
+    free(out);
+    free(err);
+    remove(path);
+    remove(csv_blob);
+    remove(csv_gen);
+}
+
+/* Two voxels 40000 cells apart: a blob of a few hundred bytes whose box would take 2^41 bricks to
+ * rebuild; bench refuses its baselines at once, naming --no-baseline, and times it without. */
+static void wide_blob(void)
+{
+    const dacvox_voxel v[2] = {{0, 0, 0, 1, {0, 0, 0}}, {40000, 40000, 40000, 2, {0, 0, 0}}};
+    const char *path = tu_tmp_path("wide.dacvox");
+    const char *args[] = {"bench", path, "--size", "8x8", "--frames", "1", "--paths", "orbit", "--rays",
+                          "primary", "--cpu", "1", NULL, NULL};
+    uint32_t *w = NULL;
+    size_t nw = 0;
+    char *out = NULL, *err = NULL;
+    CHECK_STATUS(dacvox_blob_from_voxels(v, 2, NULL, NULL, NULL, &w, &nw, NULL), DACVOX_OK);
+    CHECK_STATUS(dacvox_blob_write_file(path, w, nw, NULL), DACVOX_OK);
+    dacvox_free(NULL, w);
     CHECK_MSG(run(&out, &err, args) == 1 && strstr(err, "no baseline") && strstr(err, "--no-baseline") &&
-                  strstr(err, "more than the limit"),
+                  strstr(err, "bricks"),
               "%s", err);
     free(out);
     free(err);
     args[12] = "--no-baseline";
-    CHECK_MSG(run(&out, &err, args) == 0 && strstr(out, "ours") != NULL && strstr(out, "svdag32") == NULL, "%s", err);
+    CHECK_MSG(run(&out, &err, args) == 0 && strstr(out, "ours") != NULL, "%s", err);
     free(out);
     free(err);
     remove(path);
@@ -233,5 +283,6 @@ int main(void)
     turns();
     warmup_seconds();
     big_blob();
+    wide_blob();
     return tu_finish("test_cli_bench");
 }

@@ -134,6 +134,18 @@ DACVOX_API dacvox_status dacvox_blob_validate(const uint32_t *words, size_t num_
  * (always 1 in a geometry-only blob). words must have passed dacvox_blob_validate. */
 DACVOX_API uint32_t dacvox_blob_lookup(const uint32_t *words, int32_t x, int32_t y, int32_t z);
 
+/* The cells of the cube of side `side` (1..DACVOX_BUILD_MAX_BRICK_SIDE, any corner, world cells)
+ * with minimum corner (x0, y0, z0), as dacvox_blob_lookup gives them, into cells[x + side * (y +
+ * side * z)] (x, y, z relative to the corner; every one of the side^3 bytes is written, 0 where
+ * empty or outside the scene); *occupied = the number of nonzero bytes. In time linear in the
+ * nodes overlapping the cube. A dacvox_brick_fn can wrap it (kind DENSE, or EMPTY when nothing is
+ * occupied) to rebuild a blob of any size into another DAG with dacvox_dag_build_bricks, in the
+ * memory of one brick. INVALID_ARGUMENT for a NULL pointer or a side out of range. words must
+ * have passed dacvox_blob_validate. */
+DACVOX_API dacvox_status dacvox_blob_decode_cube(const uint32_t *words, int32_t x0, int32_t y0, int32_t z0,
+                                                 uint32_t side, uint8_t *cells, uint64_t *occupied,
+                                                 dacvox_error *err);
+
 typedef enum dacvox_blob_encoding {
     DACVOX_BLOB_PLAIN = 1, /* fixed-width array */
     DACVOX_BLOB_DAC = 2    /* Directly Addressable Codes, 2..8 levels */

@@ -1,7 +1,8 @@
 /* libFuzzer target for untrusted blob words: the input bytes (little-endian words; a trailing
  * partial word is dropped) go through dacvox_blob_validate. A blob that validates must then be
  * safe to use: stats, decoding (under a voxel limit), lookups at cells taken from the input and
- * around the box, and first-hit/any-hit rays and lookups through the traversal. Lookups through
+ * around the box, a cube decode at the box's corner (each of its cells equal to its lookup), and
+ * first-hit/any-hit rays and lookups through the traversal. Lookups through
  * the traversal must equal dacvox_blob_lookup, and every ray hit must be a cell of the header's
  * box with the colour dacvox_blob_lookup gives it. A blob that fails
  * validation goes through the checked traversal (DACVOX_BOUNDS_CHECK, what a GPU tracing
@@ -140,6 +141,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (count != st.voxels) abort();
     }
     dacvox_free(NULL, vox);
+    {
+        /* a 4^3 cube at the box's minimum corner: its cells are their lookups */
+        uint8_t cube[64];
+        uint64_t occupied = 0, seen = 0;
+        uint32_t c;
+        if (dacvox_blob_decode_cube(w, st.bbox_min[0], st.bbox_min[1], st.bbox_min[2], 4, cube, &occupied, NULL) !=
+            DACVOX_OK)
+            abort();
+        for (c = 0; c < 64; c++) {
+            int64_t x = (int64_t)st.bbox_min[0] + (c & 3), y = (int64_t)st.bbox_min[1] + ((c >> 2) & 3),
+                    z = (int64_t)st.bbox_min[2] + (c >> 4);
+            uint32_t want = x <= INT32_MAX && y <= INT32_MAX && z <= INT32_MAX
+                                ? dacvox_blob_lookup(w, (int32_t)x, (int32_t)y, (int32_t)z)
+                                : 0u;
+            if (cube[c] != want) abort();
+            seen += cube[c] != 0;
+        }
+        if (seen != occupied) abort();
+    }
     probe(&tr, w, n, &st);
     free(w);
     return 0;

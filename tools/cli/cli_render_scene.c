@@ -149,25 +149,64 @@ static int load_gen(cli_ctx *ctx, const char *spec, const cli_scene_request *req
     return svdag_from_dag(ctx, spec, dag, out);
 }
 
-static int load_blob(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
+/* dacvox_brick_fn over a validated blob (user): its cells, cube by cube. */
+static dacvox_status blob_brick(void *user, int32_t x0, int32_t y0, int32_t z0, uint32_t side, uint8_t *cells,
+                                dacvox_brick_kind *kind, uint8_t *fill)
+{
+    uint64_t n = 0;
+    dacvox_status st = dacvox_blob_decode_cube((const uint32_t *)user, x0, y0, z0, side, cells, &n, NULL);
+    *fill = 0;
+    *kind = n ? DACVOX_BRICK_DENSE : DACVOX_BRICK_EMPTY;
+    return st;
+}
+
+/* Most bricks a baseline is rebuilt from (2^35 cells of the box): a few words of a blob can
+ * announce a box of 2^63 cells, and each brick costs its decode and reduction; a full 2048^3
+ * scene is 2^18 bricks. */
+#define CLI_BASELINE_MAX_BRICKS ((uint64_t)1 << 20)
+
+/* The blob's cells rebuilt as a DAG of the baseline's kind (o): brick by brick over its box, so
+ * in the memory of one brick whatever the blob's size. The same DAG as from its voxels. */
+static int dag_from_blob(cli_ctx *ctx, const char *spec, const cli_scene *s, const dacvox_build_options *o,
+                         dacvox_dag **dag)
 {
     dacvox_error e;
-    dacvox_voxel *v = NULL;
-    uint64_t n = 0;
+    dacvox_status st;
+    uint64_t bricks = 1;
+    int a;
+    for (a = 0; a < 3 && s->voxels; a++)
+        bricks *= ((uint64_t)((int64_t)s->bbox_max[a] - s->bbox_min[a]) + CLI_BRICK_SIDE) / CLI_BRICK_SIDE;
+    if (bricks > CLI_BASELINE_MAX_BRICKS)
+        return cli_fail(ctx,
+                        "%s: no baseline: its box holds %llu bricks of %u^3 cells, more than the %llu a baseline is "
+                        "rebuilt from (bench --no-baseline, or render and trace without --baseline)",
+                        spec, (unsigned long long)bricks, CLI_BRICK_SIDE, (unsigned long long)CLI_BASELINE_MAX_BRICKS);
+    st = s->voxels == 0 ? dacvox_dag_build_voxels(NULL, 0, o, dag, &e)
+                        : dacvox_dag_build_bricks(s->bbox_min, s->bbox_max, CLI_BRICK_SIDE, blob_brick, s->words, o,
+                                                  dag, &e);
+    return st == DACVOX_OK ? 0 : cli_fail_status(ctx, spec, st, &e);
+}
+
+static int load_blob(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
+{
+    dacvox_build_options o;
+    dacvox_dag *dag = NULL;
+    dacvox_error e;
     dacvox_status st = dacvox_blob_read_file(spec, NULL, &out->words, &out->num_words, &e);
-    int rc;
+    int rc = 0;
     if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
     blob_box(out);
-    if (!req->want_svdag32 && !req->want_thesis) return 0;
-    st = dacvox_blob_decode_voxels(out->words, out->num_words, NULL, &v, &n, &e);
-    /* the baselines are built from the blob's cells; our blob itself needs none of them */
-    if (st == DACVOX_ERROR_LIMIT)
-        return cli_fail(ctx, "%s: no baseline: %s (bench --no-baseline, or render and trace without --baseline, "
-                        "trace the blob as it is)", spec, e.message);
-    if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
-    rc = req->want_svdag32 ? svdag_from_voxels(ctx, spec, v, (size_t)n, out) : 0;
-    if (!rc && req->want_thesis) rc = thesis_from_voxels(ctx, spec, v, (size_t)n, out);
-    dacvox_free(NULL, v);
+    if (req->want_svdag32) {
+        baseline_build_options(&o);
+        if (dag_from_blob(ctx, spec, out, &o, &dag)) return 1;
+        rc = svdag_from_dag(ctx, spec, dag, out); /* frees dag */
+    }
+    if (!rc && req->want_thesis) {
+        thesis_build_options(&o);
+        if (dag_from_blob(ctx, spec, out, &o, &dag)) return 1;
+        rc = thesis_from_dag(ctx, spec, dag, out);
+        dacvox_dag_destroy(dag);
+    }
     return rc;
 }
 

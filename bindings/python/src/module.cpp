@@ -723,6 +723,34 @@ py::array blob_lookup(const Blob &b, py::handle cells)
     return out;
 }
 
+// The cells of a cube (dacvox_blob_decode_cube) as a (side, side, side) uint8 array indexed [z, y, x].
+py::array blob_cube(const Blob &b, py::handle corner, int64_t side)
+{
+    std::vector<int64_t> p;
+    try {
+        p = corner.cast<std::vector<int64_t>>();
+    } catch (const py::cast_error &) {
+        throw py::type_error("corner: expected three integers");
+    }
+    if (p.size() != 3) throw py::value_error("corner: expected three integers");
+    for (int a = 0; a < 3; a++)
+        if (p[a] < INT32_MIN || p[a] > INT32_MAX) throw py::value_error("corner: each coordinate must fit in int32");
+    if (side < 1 || side > int64_t{DACVOX_BUILD_MAX_BRICK_SIDE})
+        throw py::value_error("side must be 1.." + std::to_string(DACVOX_BUILD_MAX_BRICK_SIDE));
+    py::array_t<uint8_t> out({side, side, side});
+    uint64_t occupied = 0;
+    dacvox_error e;
+    dacvox_status s;
+    {
+        py::gil_scoped_release nogil;
+        s = dacvox_blob_decode_cube(b.words(), static_cast<int32_t>(p[0]), static_cast<int32_t>(p[1]),
+                                    static_cast<int32_t>(p[2]), static_cast<uint32_t>(side), out.mutable_data(),
+                                    &occupied, &e);
+    }
+    check(s, e);
+    return out;
+}
+
 PyObject *g_trace_result; // collections.namedtuple TraceResult, made at import
 
 struct ray_arrays {
@@ -1069,6 +1097,9 @@ PYBIND11_MODULE(_dacvox, m)
              "Decodes the occupied cells: (N, 4) int32 x, y, z, c sorted by (x, y, z).")
         .def("lookup", &blob_lookup, py::arg("cells"),
              "Colour index (0 = empty) of each (N, 3) integer cell, as an (N,) uint8 array.")
+        .def("cube", &blob_cube, py::arg("corner"), py::arg("side"),
+             "The cells of the cube of side `side` (1..1024) with minimum corner (x, y, z), as a "
+             "(side, side, side) uint8 array indexed [z, y, x] (0 = empty).")
         .def("trace", &blob_trace, py::arg("origins"), py::arg("dirs"),
              py::arg("t_max") = std::numeric_limits<float>::infinity(), py::arg("threads") = 0,
              "First hits of rays o + t d: TraceResult(hit bool, t float32 (inf on a miss), cell (N,3) int32, "

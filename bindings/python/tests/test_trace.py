@@ -27,6 +27,27 @@ def test_lookup_matches_the_voxel_set(leaf):
     assert np.array_equal(blob.lookup(q.astype(np.uint64) if (q >= 0).all() else q), expect)
 
 
+@pytest.mark.parametrize("leaf", [2, 4])
+def test_cube_matches_the_voxel_set(leaf):
+    scene, cells = random_scene(7)
+    blob = dacvox.build(scene, leaf=leaf)
+    lo, hi = scene.bbox
+    for corner, side in [(lo, 24), ((lo[0] - 5, lo[1] + 3, hi[2] - 4), 9), ((0, 0, 0), 1), (hi, 3)]:
+        got = blob.cube(corner, side)
+        assert got.shape == (side, side, side) and got.dtype == np.uint8
+        z, y, x = np.meshgrid(*[np.arange(side)] * 3, indexing="ij")
+        expect = np.array([cells.get((corner[0] + a, corner[1] + b, corner[2] + c), 0)
+                           for a, b, c in zip(x.ravel().tolist(), y.ravel().tolist(), z.ravel().tolist())])
+        assert np.array_equal(got.ravel(), expect)
+    assert blob.cube(lo, 32).astype(bool).sum() == len(cells)  # the box fits in one 32^3 cube
+    for bad, err in [((0, 0), ValueError), ((0, 0, 2**31), ValueError), ("abc", TypeError)]:
+        with pytest.raises(err):
+            blob.cube(bad, 4)
+    for side in (0, 1025):
+        with pytest.raises(ValueError):
+            blob.cube(lo, side)
+
+
 def brute_force_axis_ray(cells, start, axis, sign, steps):
     """First solid cell along an axis-aligned ray from a cell centre, by stepping cell by cell."""
     c = list(start)
