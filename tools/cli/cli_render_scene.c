@@ -153,10 +153,18 @@ static int load_gen(cli_ctx *ctx, const char *spec, const cli_scene_request *req
 static dacvox_status blob_brick(void *user, int32_t x0, int32_t y0, int32_t z0, uint32_t side, uint8_t *cells,
                                 dacvox_brick_kind *kind, uint8_t *fill)
 {
-    uint64_t n = 0;
+    uint64_t n = 0, all = (uint64_t)side * side * side, i;
     dacvox_status st = dacvox_blob_decode_cube((const uint32_t *)user, x0, y0, z0, side, cells, &n, NULL);
     *fill = 0;
     *kind = n ? DACVOX_BRICK_DENSE : DACVOX_BRICK_EMPTY;
+    if (n == all) { /* one colour throughout: FULL costs the builder O(1), a dense brick its cells */
+        for (i = 1; i < all && cells[i] == cells[0]; i++) {
+        }
+        if (i == all) {
+            *kind = DACVOX_BRICK_FULL;
+            *fill = cells[0];
+        }
+    }
     return st;
 }
 
