@@ -159,4 +159,25 @@ static inline dacvox_status tb_encode(const dacvox_voxel *v, size_t n, int geome
     return s;
 }
 
+/* A blob layout under test: mode, leaf side and the encoder's choices. */
+typedef struct tb_layout {
+    const char *name;
+    int geometry;
+    uint32_t leaf_side;
+    int force_dac;
+    dacvox_blob_choice unique_children, leaf_masks_inline;
+} tb_layout;
+
+/* tb_encode with the layout's options. */
+static inline dacvox_status tb_encode_layout(const dacvox_voxel *v, size_t n, const tb_layout *lo, uint32_t **words,
+                                             size_t *nwords)
+{
+    dacvox_blob_options o;
+    dacvox_blob_options_defaults(&o);
+    o.force_dac = lo->force_dac;
+    o.unique_children = lo->unique_children;
+    o.leaf_masks_inline = lo->leaf_masks_inline;
+    return tb_encode(v, n, lo->geometry, lo->leaf_side, &o, words, nwords);
+}
+
 #endif

@@ -9,14 +9,7 @@
 
 #include "dacvox/generate.h"
 
-typedef struct layout {
-    const char *name;
-    int geometry;
-    uint32_t leaf_side;
-    int force_dac, unique_children, leaf_masks_inline;
-} layout;
-
-static const layout LAYOUTS[] = {
+static const tb_layout LAYOUTS[] = {
     {"colour 2^3", 0, 2, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
     {"colour 2^3 dac+unique", 0, 2, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO},
     {"colour 4^3", 0, 4, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO},
@@ -145,17 +138,12 @@ static void check_scene(const char *name, const dacvox_voxel *v, size_t n, tu_rn
 {
     size_t i;
     for (i = 0; i < sizeof LAYOUTS / sizeof LAYOUTS[0]; i++) {
-        const layout *lo = &LAYOUTS[i];
-        dacvox_blob_options o;
+        const tb_layout *lo = &LAYOUTS[i];
         uint32_t *w = NULL;
         size_t nw = 0;
         char what[128];
         snprintf(what, sizeof what, "%s / %s", name, lo->name);
-        dacvox_blob_options_defaults(&o);
-        o.force_dac = lo->force_dac;
-        o.unique_children = lo->unique_children;
-        o.leaf_masks_inline = lo->leaf_masks_inline;
-        CHECK_STATUS(tb_encode(v, n, lo->geometry, lo->leaf_side, &o, &w, &nw), DACVOX_OK);
+        CHECK_STATUS(tb_encode_layout(v, n, lo, &w, &nw), DACVOX_OK);
         if (!w) continue;
         check_blob(w, nw, what, r, cells);
         if (i == 0 || i == 3) check_rebuild(w, nw, v, n, what, lo->geometry);

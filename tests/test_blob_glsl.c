@@ -5,22 +5,18 @@
 #include "test_blob_common.h"
 
 typedef struct layout {
-    const char *name;
-    int geometry;
-    uint32_t leaf_side;
-    int force_dac;
-    dacvox_blob_choice unique_children, leaf_masks_inline;
+    tb_layout lo;
     unsigned kind; /* glsl/dacvox.glsl's DACVOX_LEAF_KIND for it */
 } layout;
 
 static const layout LAYOUTS[] = {
-    {"geometry 2^3 inline masks", 1, 2, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_ALWAYS, 0},
-    {"geometry 2^3 table", 1, 2, 0, DACVOX_BLOB_NEVER, DACVOX_BLOB_NEVER, 1},
-    {"geometry 4^3", 1, 4, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO, 2},
-    {"colour 2^3", 0, 2, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO, 3},
-    {"colour 2^3 dac, no unique", 0, 2, 1, DACVOX_BLOB_NEVER, DACVOX_BLOB_AUTO, 3},
-    {"colour 2^3 dac+unique", 0, 2, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO, 3},
-    {"colour 4^3", 0, 4, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO, 4},
+    {{"geometry 2^3 inline masks", 1, 2, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_ALWAYS}, 0},
+    {{"geometry 2^3 table", 1, 2, 0, DACVOX_BLOB_NEVER, DACVOX_BLOB_NEVER}, 1},
+    {{"geometry 4^3", 1, 4, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO}, 2},
+    {{"colour 2^3", 0, 2, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO}, 3},
+    {{"colour 2^3 dac, no unique", 0, 2, 1, DACVOX_BLOB_NEVER, DACVOX_BLOB_AUTO}, 3},
+    {{"colour 2^3 dac+unique", 0, 2, 1, DACVOX_BLOB_ALWAYS, DACVOX_BLOB_AUTO}, 3},
+    {{"colour 4^3", 0, 4, 0, DACVOX_BLOB_AUTO, DACVOX_BLOB_AUTO}, 4},
 };
 
 /* The four numbers of the defines text; 0 when it is not exactly the four lines. */
@@ -41,18 +37,13 @@ static void check_layouts(const dacvox_voxel *v, size_t n)
     int saw_dac = 0, saw_unique = 0, saw_no_unique = 0, depths = 0;
     int saw_inner[21] = {0};
     for (i = 0; i < sizeof LAYOUTS / sizeof LAYOUTS[0]; i++) {
-        const layout *lo = &LAYOUTS[i];
-        dacvox_blob_options o;
+        const tb_layout *lo = &LAYOUTS[i].lo;
         dacvox_blob_stats st;
         uint32_t *w = NULL;
         size_t nw = 0, k;
         char text[DACVOX_GLSL_DEFINES_SIZE];
         unsigned kind = 99, dac = 99, unique = 99, inner = 99, want_dac = 1, want_unique = 0;
-        dacvox_blob_options_defaults(&o);
-        o.force_dac = lo->force_dac;
-        o.unique_children = lo->unique_children;
-        o.leaf_masks_inline = lo->leaf_masks_inline;
-        CHECK_STATUS(tb_encode(v, n, lo->geometry, lo->leaf_side, &o, &w, &nw), DACVOX_OK);
+        CHECK_STATUS(tb_encode_layout(v, n, lo, &w, &nw), DACVOX_OK);
         if (!w) continue;
         CHECK_STATUS(dacvox_blob_get_stats(w, nw, &st, NULL), DACVOX_OK);
         for (k = 0; k < st.inner_levels; k++) {
@@ -63,7 +54,7 @@ static void check_layouts(const dacvox_voxel *v, size_t n)
         CHECK_MSG(parse(text, &kind, &dac, &unique, &inner), "%s: defines text '%s'", lo->name, text);
         CHECK_MSG(inner == st.inner_levels, "%s: inner levels %u, the blob has %u", lo->name, inner, st.inner_levels);
         saw_inner[inner < 21 ? inner : 0] = 1;
-        CHECK_MSG(kind == lo->kind, "%s: leaf kind %u, expected %u", lo->name, kind, lo->kind);
+        CHECK_MSG(kind == LAYOUTS[i].kind, "%s: leaf kind %u, expected %u", lo->name, kind, LAYOUTS[i].kind);
         CHECK_MSG(dac == want_dac, "%s: DAC levels %u, the levels use %u", lo->name, dac, want_dac);
         CHECK_MSG(unique == want_unique, "%s: unique children %u, expected %u", lo->name, unique, want_unique);
         if (lo->unique_children == DACVOX_BLOB_NEVER) CHECK_MSG(unique == 0, "%s: unique children despite NEVER", lo->name);
