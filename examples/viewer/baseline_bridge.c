@@ -39,3 +39,5 @@ dacvox_status viewer_svdag32_from_voxels(const dacvox_voxel *voxels, size_t coun
     dv_svdag32_free(&s);
     return st;
 }
+
+uint32_t viewer_svdag32_inner_levels(const uint32_t *words) { return words[DV_SVDAG32_LEAF_DEPTH]; }

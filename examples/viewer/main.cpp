@@ -205,10 +205,15 @@ std::string status_line(const app &a, double frame_s, double gpu_s, std::uint32_
         std::snprintf(t, sizeof t, "dacvox viewer - drop a .vox or .dacvox file here");
     } else {
         bool base = a.which == viewer::structure::svdag32;
-        double mrays = gpu_s > 0 ? pixels / gpu_s * 1e-6 : 0.0;
-        std::snprintf(t, sizeof t, "%s - %s | ours %zu B, SVDAG32 %zu B | %.2f ms/frame, %.1f Mrays/s | %s",
+        // Some drivers' timer queries do not see the dispatch (llvmpipe's: docs/PERFORMANCE.md):
+        // like bench, trust the timer only when it sees at least 2% of the frame.
+        bool timer = gpu_s >= 1e-6 && gpu_s >= 0.02 * frame_s;
+        double s = timer ? gpu_s : frame_s;
+        double mrays = s > 0 ? pixels / s * 1e-6 : 0.0;
+        std::snprintf(t, sizeof t, "%s - %s | ours %zu B, SVDAG32 %zu B | %.2f ms/frame, %.1f Mrays/s (%s) | %s",
                       a.scene->name.c_str(), base ? "[SVDAG32]" : "[ours]", a.scene->blob->bytes(),
-                      a.scene->svdag32.size() * 4, frame_s * 1e3, mrays, a.flying ? "fly" : "orbit");
+                      a.scene->svdag32.size() * 4, frame_s * 1e3, mrays, timer ? "GPU timer" : "frame time",
+                      a.flying ? "fly" : "orbit");
     }
     return t;
 }

@@ -1,5 +1,7 @@
 #include "renderer.hpp"
 
+#include "baseline_bridge.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -152,6 +154,15 @@ void renderer::upload(const loaded_scene &s)
     have_[0] = true;
     have_[1] = !s.svdag32.empty();
     if (have_[1]) {
+        // like for like: the baseline's stack sized for its scene too
+        std::string sv = "#define DACVOX_SVDAG32 1\n#define DACVOX_INNER_LEVELS " +
+                         std::to_string(viewer_svdag32_inner_levels(s.svdag32.data())) + "\n";
+        if (sv != spec_sv_) {
+            GLuint p = trace_program(sv.c_str());
+            glDeleteProgram(trace_[1]);
+            trace_[1] = p;
+            spec_sv_ = sv;
+        }
         glBindBuffer(GL_SHADER_STORAGE_BUFFER, scene_[1]);
         glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(s.svdag32.size() * 4), s.svdag32.data(), GL_STATIC_DRAW);
         glBindBuffer(GL_SHADER_STORAGE_BUFFER, palette_[1]);

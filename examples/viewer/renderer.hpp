@@ -34,7 +34,7 @@ public:
 private:
     void resize(std::uint32_t w, std::uint32_t h);
     GLuint trace_program(const char *defines) const;
-    std::string include_, spec_; // the GLSL include; the specialisation trace_[0] was compiled for
+    std::string include_, spec_, spec_sv_; // the GLSL include; the specialisations of trace_[0], trace_[1]
     GLuint trace_[2] = {0, 0}, display_ = 0, vao_ = 0, texture_ = 0, query_ = 0;
     GLuint scene_[2] = {0, 0}, palette_[2] = {0, 0};
     bool have_[2] = {false, false}, query_pending_ = false;
