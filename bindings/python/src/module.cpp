@@ -515,17 +515,38 @@ public:
         check(s, e);
     }
 
+    // The blob never changes, so its stats and shader defines are computed once (each call
+    // validates the words again: linear in the blob) and kept; the GIL is held while they are
+    // stored.
     dacvox_blob_stats raw_stats() const
     {
         dacvox_blob_stats st;
         dacvox_error e;
         dacvox_status s;
+        if (have_stats_) return stats_;
         {
             py::gil_scoped_release nogil;
             s = dacvox_blob_get_stats(words_.get(), n_, &st, &e);
         }
         check(s, e);
+        stats_ = st;
+        have_stats_ = true;
         return st;
+    }
+
+    std::string glsl_defines() const
+    {
+        char text[DACVOX_GLSL_DEFINES_SIZE];
+        dacvox_error e;
+        dacvox_status s;
+        if (!defines_.empty()) return defines_;
+        {
+            py::gil_scoped_release nogil;
+            s = dacvox_blob_glsl_defines(words_.get(), n_, text, sizeof text, &e);
+        }
+        check(s, e);
+        defines_ = text;
+        return defines_;
     }
 
     // palette[c] = colour of index c for each stored entry, zeros for the others.
@@ -540,6 +561,9 @@ private:
     std::unique_ptr<uint32_t, words_deleter> words_;
     size_t n_;
     dacvox_traversal tr_;
+    mutable bool have_stats_ = false; // raw_stats()' cache
+    mutable dacvox_blob_stats stats_;
+    mutable std::string defines_;     // glsl_defines()' ("" until computed: the text never is)
 };
 
 std::unique_ptr<Blob> blob_from_words(uint32_t *w, size_t n)
@@ -930,18 +954,7 @@ py::array blob_render(const Blob &b, uint32_t width, uint32_t height, py::handle
 // ---- stats: the keys and values of `dacvox info --json`, in its order ----------------------
 
 // The #define lines that specialise glsl/dacvox.glsl for this blob (dacvox_blob_glsl_defines).
-std::string blob_glsl_defines(const Blob &b)
-{
-    char text[DACVOX_GLSL_DEFINES_SIZE];
-    dacvox_error e;
-    dacvox_status s;
-    {
-        py::gil_scoped_release nogil;
-        s = dacvox_blob_glsl_defines(b.words(), b.num_words(), text, sizeof text, &e);
-    }
-    check(s, e);
-    return text;
-}
+std::string blob_glsl_defines(const Blob &b) { return b.glsl_defines(); }
 
 py::dict blob_stats(const Blob &b)
 {

@@ -91,3 +91,14 @@ def test_glsl_defines(options, kind):
     assert defines["DACVOX_LEAF_KIND"] == kind
     assert 1 <= defines["DACVOX_DAC_LEVELS"] <= 8 and defines["DACVOX_UNIQUE_CHILDREN"] in (0, 1)
     assert blob.glsl_defines() == "".join("#define %s %d\n" % kv for kv in defines.items())
+
+
+def test_stats_are_kept_and_fresh():
+    """stats() and glsl_defines() are computed once per blob; each call still gets its own dict."""
+    blob = dacvox.build(dacvox.generate("menger", level=2))
+    first = blob.stats()
+    first["voxels"] = -1
+    first["glsl_defines"]["DACVOX_LEAF_KIND"] = 99
+    again = blob.stats()
+    assert again["voxels"] == 400 and again["glsl_defines"]["DACVOX_LEAF_KIND"] == 3
+    assert blob.glsl_defines() == blob.glsl_defines() and blob.glsl_defines().startswith("#define DACVOX_LEAF_KIND 3\n")
