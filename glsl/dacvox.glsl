@@ -625,6 +625,34 @@ DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
         if (b == 0u) return 0u;
         return dvt_read_field(DVT_BUF_ARG base + (i >> 5) * b + ((e0 * b) >> 5), (e0 * b) & 31u, b);
     }
+#if defined(DACVOX_DAC_LEVELS) && DACVOX_DAC_LEVELS == 2
+    {
+        /* A shader for at most two levels reads them straight, not through the loop below:
+         * level 0's block, then level 1's packed array. RADV: 8 VGPRs fewer, its latency
+         * estimate 38% lower; llvmpipe 1.01x-1.11x faster on the five thesis models with
+         * two-level DACs (docs/PERFORMANCE.md). Same reads, same value. */
+        dvt_uint b1 = dvt_dac_width(wlo, whi, 1u);
+        dvt_uint e = i & 31u;
+        dvt_uint block = base + (i >> 7) * (4u * b + 5u);
+        dvt_uint q = (i >> 5) & 3u;
+        dvt_uint upper = q >> 1;
+        dvt_uint cont = DVT_READ(block + (q + 1u - upper) * b + q + upper);
+        dvt_uint v0 = dvt_read_field(DVT_BUF_ARG block + q * b + q + 2u * upper + ((e * b) >> 5), (e * b) & 31u, b);
+        dvt_uint rank_mid, e1;
+        if (((cont >> e) & 1u) == 0u) return v0;
+        rank_mid = DVT_READ(block + 2u * b + 2u);
+        if (upper == 0u) {
+            p = rank_mid - DVT_POPCOUNT(cont >> e);
+            if (q == 0u) p = p - DVT_POPCOUNT(DVT_READ(block + 2u * b + 1u));
+        } else {
+            p = rank_mid + DVT_POPCOUNT(cont & ((1u << e) - 1u));
+            if (q == 3u) p = p + DVT_POPCOUNT(DVT_READ(block + 2u * b + 3u));
+        }
+        level_base = base + DVT_DAC_LEVEL_OFFSET(lv, 1u);
+        e1 = p & 31u;
+        return v0 | (dvt_read_field(DVT_BUF_ARG level_base + (p >> 5) * b1 + ((e1 * b1) >> 5), (e1 * b1) & 31u, b1) << b);
+    }
+#endif
     for (dvt_uint l = 0u; l < DVT_DAC_MAX && b != 0u; l++) {
         dvt_uint next_b = l + 1u < DVT_DAC_MAX ? dvt_dac_width(wlo, whi, l + 1u) : 0u;
         dvt_uint e = p & 31u; /* entry within its quarter */

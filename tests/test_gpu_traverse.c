@@ -61,7 +61,7 @@ typedef struct gpu_state {
     char spec_defines[SPEC_CACHE][2 * DACVOX_GLSL_DEFINES_SIZE];
     dacvox_gpu_program *spec[SPEC_CACHE];
     int specs;
-    int saw_deep_dac, saw_unique, saw_no_unique; /* among the specialised shaders that traced */
+    int saw_deep_dac, saw_dac2, saw_unique, saw_no_unique; /* among the specialised shaders that traced */
     uint64_t rays, bit_equal_t, hits, mismatch_rays;
 } gpu_state;
 
@@ -332,6 +332,7 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
             g->program[BLOB_SPEC_STACK_V] = spec_program(g, regs);
         }
         g->saw_deep_dac |= strstr(spec, "DACVOX_DAC_LEVELS 1\n") == NULL;
+        g->saw_dac2 |= strstr(spec, "DACVOX_DAC_LEVELS 2\n") != NULL; /* its own straight reader */
         g->saw_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 1\n") != NULL;
         g->saw_no_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 0\n") != NULL;
         for (p = BLOB; p <= BLOB_SPEC_STACK_V; p++) {
@@ -461,8 +462,9 @@ int main(void)
                (unsigned long long)g.hits, (unsigned long long)g.bit_equal_t);
         printf("%d specialised shaders; %llu rays through shaders specialised for less: all missed\n", g.specs,
                (unsigned long long)g.mismatch_rays);
-        CHECK_MSG(g.saw_deep_dac && g.saw_unique && g.saw_no_unique,
-                  "the specialised shaders must include a DAC deeper than 1 and both unique settings");
+        CHECK_MSG(g.saw_deep_dac && g.saw_dac2 && g.saw_unique && g.saw_no_unique,
+                  "the specialised shaders must include a DAC deeper than 1, one of two levels and both unique "
+                  "settings");
     }
     for (p = 0; p < PROGRAMS; p++)
         if (!PER_BLOB(p)) dacvox_gpu_program_destroy(g.program[p]);
