@@ -606,57 +606,90 @@ DVT_FN dvt_uint dvt_specialization_fits(DVT_BUF_PARAM dvt_uint kind, dvt_uint le
 }
 #endif
 
-/* Value i of a level's DAC of shared children (libdacvox/dac.h: 128-entry blocks
- * [Q0][C0][Q1][C1][R][C2][Q2][C3][Q3] on every level but the last, a packed array on the last). */
+/* Entry p of a DAC level stored in 128-entry blocks (libdacvox/dac.h: [Q0][C0][Q1][C1][R][C2][Q2]
+ * [C3][Q3], chunks of b bits) at level_base: x = its chunk, y = its index on the next level, z =
+ * 1 when it continues there. */
+DVT_FN dvt_uvec3 dvt_dac_block(DVT_BUF_PARAM dvt_uint level_base, dvt_uint b, dvt_uint p)
+{
+    dvt_uvec3 r;
+    dvt_uint e = p & 31u; /* entry within its quarter */
+    dvt_uint block = level_base + (p >> 7) * (4u * b + 5u);
+    dvt_uint q = (p >> 5) & 3u;
+    dvt_uint upper = q >> 1;
+    dvt_uint cont = DVT_READ(block + (q + 1u - upper) * b + q + upper);
+    r.x = dvt_read_field(DVT_BUF_ARG block + q * b + q + 2u * upper + ((e * b) >> 5), (e * b) & 31u, b);
+    r.y = 0u;
+    r.z = (cont >> e) & 1u;
+    if (r.z != 0u) {
+        /* R counts the continuing entries before entry 64 of the block */
+        dvt_uint rank_mid = DVT_READ(block + 2u * b + 2u);
+        if (upper == 0u) {
+            r.y = rank_mid - DVT_POPCOUNT(cont >> e);
+            if (q == 0u) r.y = r.y - DVT_POPCOUNT(DVT_READ(block + 2u * b + 1u));
+        } else {
+            r.y = rank_mid + DVT_POPCOUNT(cont & ((1u << e) - 1u));
+            if (q == 3u) r.y = r.y + DVT_POPCOUNT(DVT_READ(block + 2u * b + 3u));
+        }
+    }
+    return r;
+}
+
+/* Entry p of a DAC's last level, a packed array of b-bit chunks at level_base. */
+DVT_FN dvt_uint dvt_dac_last(DVT_BUF_PARAM dvt_uint level_base, dvt_uint b, dvt_uint p)
+{
+    dvt_uint e = p & 31u;
+    return dvt_read_field(DVT_BUF_ARG level_base + (p >> 5) * b + ((e * b) >> 5), (e * b) & 31u, b);
+}
+
+/* Value i of a level's DAC of shared children (libdacvox/dac.h: 128-entry blocks on every level
+ * but the last, a packed array on the last). */
 DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
 {
-    dvt_uint base = lv.dac;
     dvt_uint wlo = lv.wlo;
     dvt_uint whi = lv.whi;
     dvt_uint value = 0u;
     dvt_uint shift = 0u;
     dvt_uint p = i;
-    dvt_uint level_base = base;
+    dvt_uint level_base = lv.dac;
     dvt_uint b = dvt_dac_width(wlo, whi, 0u);
     if (DVT_DAC_MAX == 1u || dvt_dac_width(wlo, whi, 1u) == 0u) {
         /* one level (a plain array, or none when every value is 0): one packed field, without
          * the loop (most levels are plain; CPU: 8% fewer instructions) */
-        dvt_uint e0 = i & 31u;
         if (b == 0u) return 0u;
-        return dvt_read_field(DVT_BUF_ARG base + (i >> 5) * b + ((e0 * b) >> 5), (e0 * b) & 31u, b);
+        return dvt_dac_last(DVT_BUF_ARG lv.dac, b, i);
     }
-#if defined(DACVOX_DAC_LEVELS) && DACVOX_DAC_LEVELS == 2
+#ifdef DACVOX_DAC_LEVELS
+    /* Specialised: DVT_DAC_MAX is a small constant, and a loop without a break unrolls into
+     * straight code (RADV: 8 VGPRs fewer with two or three levels, its latency estimate 9300 ->
+     * 5800; llvmpipe about 1.04x faster side by side on two- and three-level DACs). The generic
+     * shader and the C copy keep the loop below, with its breaks and the block read inline:
+     * unrolled eight times it traced 1.2x-1.3x slower on llvmpipe, and dvt_dac_block's result
+     * struct cost the C copy 2.9% more instructions (callgrind, monu1 + T-Rex). */
     {
-        /* A shader for at most two levels reads them straight, not through the loop below:
-         * level 0's block, then level 1's packed array. RADV: 8 VGPRs fewer, its latency
-         * estimate 38% lower; llvmpipe 1.01x-1.11x faster on the five thesis models with
-         * two-level DACs (docs/PERFORMANCE.md). Same reads, same value. */
-        dvt_uint b1 = dvt_dac_width(wlo, whi, 1u);
-        dvt_uint e = i & 31u;
-        dvt_uint block = base + (i >> 7) * (4u * b + 5u);
-        dvt_uint q = (i >> 5) & 3u;
-        dvt_uint upper = q >> 1;
-        dvt_uint cont = DVT_READ(block + (q + 1u - upper) * b + q + upper);
-        dvt_uint v0 = dvt_read_field(DVT_BUF_ARG block + q * b + q + 2u * upper + ((e * b) >> 5), (e * b) & 31u, b);
-        dvt_uint rank_mid, e1;
-        if (((cont >> e) & 1u) == 0u) return v0;
-        rank_mid = DVT_READ(block + 2u * b + 2u);
-        if (upper == 0u) {
-            p = rank_mid - DVT_POPCOUNT(cont >> e);
-            if (q == 0u) p = p - DVT_POPCOUNT(DVT_READ(block + 2u * b + 1u));
-        } else {
-            p = rank_mid + DVT_POPCOUNT(cont & ((1u << e) - 1u));
-            if (q == 3u) p = p + DVT_POPCOUNT(DVT_READ(block + 2u * b + 3u));
+        dvt_uint done = 0u;
+        for (dvt_uint l = 0u; l < DVT_DAC_MAX; l++) {
+            dvt_uint next_b = l + 1u < DVT_DAC_MAX ? dvt_dac_width(wlo, whi, l + 1u) : 0u;
+            if (done == 0u && b != 0u) {
+                if (l > 0u) level_base = lv.dac + DVT_DAC_LEVEL_OFFSET(lv, l);
+                if (next_b == 0u) {
+                    value = value | (dvt_dac_last(DVT_BUF_ARG level_base, b, p) << shift);
+                    done = 1u;
+                } else {
+                    dvt_uvec3 r = dvt_dac_block(DVT_BUF_ARG level_base, b, p);
+                    value = value | (r.x << shift);
+                    done = 1u - r.z;
+                    p = r.y;
+                    shift = shift + b;
+                    b = next_b;
+                }
+            }
         }
-        level_base = base + DVT_DAC_LEVEL_OFFSET(lv, 1u);
-        e1 = p & 31u;
-        return v0 | (dvt_read_field(DVT_BUF_ARG level_base + (p >> 5) * b1 + ((e1 * b1) >> 5), (e1 * b1) & 31u, b1) << b);
     }
-#endif
+#else
     for (dvt_uint l = 0u; l < DVT_DAC_MAX && b != 0u; l++) {
         dvt_uint next_b = l + 1u < DVT_DAC_MAX ? dvt_dac_width(wlo, whi, l + 1u) : 0u;
         dvt_uint e = p & 31u; /* entry within its quarter */
-        if (l > 0u) level_base = base + DVT_DAC_LEVEL_OFFSET(lv, l);
+        if (l > 0u) level_base = lv.dac + DVT_DAC_LEVEL_OFFSET(lv, l);
         if (next_b == 0u) {
             value = value | (dvt_read_field(DVT_BUF_ARG level_base + (p >> 5) * b + ((e * b) >> 5), (e * b) & 31u, b) << shift);
             break;
@@ -683,6 +716,7 @@ DVT_FN dvt_uint dvt_dac_get(DVT_BUF_PARAM dvt_level lv, dvt_uint i)
         shift = shift + b;
         b = next_b;
     }
+#endif
     return value;
 }
 #endif
