@@ -45,6 +45,10 @@ if(DACVOX_GLSLANG AND DACVOX_PYTHON3 AND CMAKE_HOST_UNIX)
   add_test(NAME test_glsl_vulkan
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl_vulkan.sh ${CMAKE_CURRENT_BINARY_DIR}/glsl-vulkan)
   set_tests_properties(test_glsl_vulkan PROPERTIES TIMEOUT 300)
+  # and what RADV's register allocator makes of it (no GPU needed; skips without the driver)
+  add_test(NAME test_radv_registers
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/radv_registers.sh ${CMAKE_CURRENT_BINARY_DIR}/radv-registers)
+  set_tests_properties(test_radv_registers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # Optional peer: sdsl-lite's dac_vector, compared against our DAC in a C++ test.

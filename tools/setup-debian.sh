@@ -7,6 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev libfuzzer-14-dev
   libpng-dev libsdsl-dev
   libosmesa6-dev libegl1-mesa-dev libgles-dev libgl-dev libepoxy-dev glslang-tools
+  mesa-vulkan-drivers libvulkan-dev
   libglfw3-dev libglm-dev xvfb xauth
   pybind11-dev python3-dev python3-venv
 )
