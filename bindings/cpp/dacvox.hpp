@@ -20,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace dacvox {
 
@@ -210,6 +211,19 @@ public:
     std::uint32_t lookup(std::int32_t x, std::int32_t y, std::int32_t z) const noexcept
     {
         return dacvox_blob_lookup(words_, x, y, z);
+    }
+    // The cells of the cube of side `side` (1..DACVOX_BUILD_MAX_BRICK_SIDE) with minimum corner
+    // (x, y, z): side^3 palette indices, x fastest, then y, then z (dacvox_blob_decode_cube).
+    std::vector<std::uint8_t> cube(std::int32_t x, std::int32_t y, std::int32_t z, std::uint32_t side) const
+    {
+        dacvox_error e{};
+        std::uint64_t occupied = 0;
+        std::uint8_t none = 0;
+        if (side == 0 || side > DACVOX_BUILD_MAX_BRICK_SIDE) // the library's own message, nothing allocated
+            check(dacvox_blob_decode_cube(words_, x, y, z, side, &none, &occupied, &e), e);
+        std::vector<std::uint8_t> cells(std::size_t(side) * side * side);
+        check(dacvox_blob_decode_cube(words_, x, y, z, side, cells.data(), &occupied, &e), e);
+        return cells;
     }
 
 private:

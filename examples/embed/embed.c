@@ -44,6 +44,8 @@ int main(int argc, char **argv)
     float origin[3], dir[3] = {0.0f, 0.0f, -1.0f};
     char line[128] = "", defines[DACVOX_GLSL_DEFINES_SIZE];
     unsigned spec[4];
+    uint8_t cube[8 * 8 * 8];
+    uint64_t occupied = 0;
     FILE *f;
     size_t len = argc > 1 ? strlen(argv[1]) : 0;
 
@@ -88,11 +90,16 @@ int main(int argc, char **argv)
     origin[1] = (float)(stats.bbox_min[1] + stats.bbox_max[1] + 1) * 0.5f;
     origin[2] = (float)stats.bbox_max[2] + 10.0f;
     if (!dacvox_trace_first_hit(&tr, origin, dir, 1e30f, &hit)) memset(&hit, 0, sizeof hit);
+    /* ... and streams the 8^3 cells at the box's corner into a 3D texture (here: counts them) */
+    if (dacvox_blob_decode_cube(words, stats.bbox_min[0], stats.bbox_min[1], stats.bbox_min[2], 8, cube, &occupied,
+                                &err) != DACVOX_OK)
+        return fail(&err);
 
-    printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, include ok, shader for %u %u %u %u\n",
+    printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, corner cube %llu cells, include ok, "
+           "shader for %u %u %u %u\n",
            (unsigned long)(num_words * 4), engine_upload_checksum(words, num_words * 4),
            (unsigned long long)stats.voxels, (int)hit.cell[0], (int)hit.cell[1], (int)hit.cell[2],
-           (unsigned)hit.color, spec[0], spec[1], spec[2], spec[3]);
+           (unsigned)hit.color, (unsigned long long)occupied, spec[0], spec[1], spec[2], spec[3]);
     dacvox_free(NULL, words);
     return 0;
 }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 // Stand-in for the engine's renderer: glBufferData(GL_SHADER_STORAGE_BUFFER, bytes, data, ...).
 static unsigned long engine_upload_checksum(const void *data, std::size_t bytes)
@@ -49,10 +50,14 @@ int main(int argc, char **argv)
         float dir[3] = {0.0f, 0.0f, -1.0f};
         dacvox_hit hit{};
         dacvox_trace_first_hit(&tr, origin, dir, 1e30f, &hit);
-        std::printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, include ok, shader for %u %u %u %u\n",
+        std::vector<std::uint8_t> cube = blob.cube(st.bbox_min[0], st.bbox_min[1], st.bbox_min[2], 8);
+        unsigned long long occupied = 0;
+        for (std::uint8_t c : cube) occupied += c != 0;
+        std::printf("blob %lu bytes (upload %08lx), %llu voxels, pick (%d, %d, %d) colour %u, corner cube %llu cells, "
+                    "include ok, shader for %u %u %u %u\n",
                     static_cast<unsigned long>(blob.bytes()), engine_upload_checksum(blob.data(), blob.bytes()),
                     static_cast<unsigned long long>(st.voxels), int(hit.cell[0]), int(hit.cell[1]), int(hit.cell[2]),
-                    unsigned(hit.color), spec[0], spec[1], spec[2], spec[3]);
+                    unsigned(hit.color), occupied, spec[0], spec[1], spec[2], spec[3]);
         return 0;
     } catch (const dacvox::error &e) {
         std::fprintf(stderr, "embed_cpp: %s\n", e.what());
