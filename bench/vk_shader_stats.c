@@ -3,7 +3,9 @@
  * binaries do not give. Each argument is a SPIR-V file of a compute shader whose set 0 has
  * storage buffers at bindings 0..2 and a uniform buffer at binding 3 (bench/vk_shader_stats.sh
  * makes them from the CLI's GPU render shader). Prints one "FILE<TAB>STAT<TAB>VALUE" line per
- * statistic. Not part of the build: cc -std=c99 -O2 -o vk_shader_stats vk_shader_stats.c -lvulkan */
+ * statistic. With VK_IR_DIR set, also writes the driver's internal representations of each
+ * shader (its intermediate code, machine code where the driver gives it) there, one text file
+ * each: VK_IR_DIR/NAME.EXECUTABLE.INDEX.txt. Not part of the build: cc -std=c99 -O2 -o vk_shader_stats vk_shader_stats.c -lvulkan */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,8 +45,42 @@ static void print_value(const char *file, const VkPipelineExecutableStatisticKHR
     }
 }
 
+/* The driver's texts of executable ei (VK_IR_DIR, see above). */
+static void dump_ir(VkDevice dev, const VkPipelineExecutableInfoKHR *ei, const char *path, const char *dir)
+{
+    PFN_vkGetPipelineExecutableInternalRepresentationsKHR get_ir =
+        (PFN_vkGetPipelineExecutableInternalRepresentationsKHR)vkGetDeviceProcAddr(
+            dev, "vkGetPipelineExecutableInternalRepresentationsKHR");
+    VkPipelineExecutableInternalRepresentationKHR *ir;
+    const char *base = strrchr(path, '/');
+    uint32_t n = 0, i;
+    if (!get_ir || get_ir(dev, ei, &n, NULL) != VK_SUCCESS || !n) {
+        fprintf(stderr, "vk_shader_stats: %s: no internal representations\n", path);
+        return;
+    }
+    ir = (VkPipelineExecutableInternalRepresentationKHR *)calloc(n, sizeof *ir);
+    if (!ir) return;
+    for (i = 0; i < n; i++) ir[i].sType = VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_INTERNAL_REPRESENTATION_KHR;
+    get_ir(dev, ei, &n, ir); /* sizes */
+    for (i = 0; i < n; i++) ir[i].pData = ir[i].dataSize ? malloc(ir[i].dataSize) : NULL;
+    if (get_ir(dev, ei, &n, ir) >= 0) {
+        for (i = 0; i < n; i++) {
+            char name[4096];
+            FILE *f;
+            snprintf(name, sizeof name, "%s/%s.%u.%u.txt", dir, base ? base + 1 : path, ei->executableIndex, i);
+            if (!ir[i].pData || !(f = fopen(name, ir[i].isText ? "w" : "wb"))) continue;
+            if (ir[i].isText) fprintf(f, "# %s: %s\n%s", ir[i].name, ir[i].description, (const char *)ir[i].pData);
+            else fwrite(ir[i].pData, 1, ir[i].dataSize, f);
+            fclose(f);
+        }
+    }
+    for (i = 0; i < n; i++) free(ir[i].pData);
+    free(ir);
+}
+
 static int stats_of(VkDevice dev, VkPipelineLayout layout, const char *path)
 {
+    const char *ir_dir = getenv("VK_IR_DIR");
     PFN_vkGetPipelineExecutablePropertiesKHR get_props =
         (PFN_vkGetPipelineExecutablePropertiesKHR)vkGetDeviceProcAddr(dev, "vkGetPipelineExecutablePropertiesKHR");
     PFN_vkGetPipelineExecutableStatisticsKHR get_stats =
@@ -76,6 +112,7 @@ static int stats_of(VkDevice dev, VkPipelineLayout layout, const char *path)
     memset(&cpi, 0, sizeof cpi);
     cpi.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
     cpi.flags = VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR;
+    if (ir_dir) cpi.flags |= VK_PIPELINE_CREATE_CAPTURE_INTERNAL_REPRESENTATIONS_BIT_KHR;
     cpi.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     cpi.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     cpi.stage.module = module;
@@ -103,6 +140,7 @@ static int stats_of(VkDevice dev, VkPipelineLayout layout, const char *path)
         get_stats(dev, &ei, &n, st);
         for (i = 0; i < n; i++) print_value(path, &st[i]);
         free(st);
+        if (ir_dir) dump_ir(dev, &ei, path, ir_dir);
     }
     vkDestroyPipeline(dev, pipe, NULL);
     return 0;
