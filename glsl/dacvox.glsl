@@ -506,11 +506,13 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
 #define DVT_DAC_LEVEL_OFFSET(l, d) DVT_LEVEL((l).k, DVT_L_DAC_LEVEL + (d) - 1u)
 #else
 /* straight from the directory record: reads at the same address in every invocation, which
- * the GPU's caches serve */
+ * the GPU's caches serve. A specialised shader takes the record's place from this format's
+ * header and record sizes (blobs with others do not fit it: dvt_specialization_fits), which
+ * takes two dependent reads off every descent: 1.1x-1.3x on an H200 (docs/PERFORMANCE.md). */
 dvt_level dvt_level_get(uint k)
 {
     dvt_level l;
-#ifdef DVT_EXP_REC_CONST
+#ifdef DVT_SPECIALIZED
     uint rec = DV_BLOB_HEADER_WORDS + k * DV_BLOB_DIR_RECORD_WORDS;
 #else
     uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) + k * DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
@@ -577,6 +579,11 @@ DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
  * shader was specialised for (a scan of the records: per query, before any traversal state). */
 DVT_FN dvt_uint dvt_specialization_fits(DVT_BUF_PARAM dvt_uint kind, dvt_uint leaf_log2, dvt_uint inner)
 {
+    /* this format's header and record sizes, which dvt_level_get takes as constants (a later
+     * minor may grow them: dacvox_blob_glsl_defines refuses such a blob) */
+    if (DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) != DV_BLOB_HEADER_WORDS ||
+        DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS) != DV_BLOB_DIR_RECORD_WORDS)
+        return 0u;
 #ifdef DACVOX_LEAF_KIND
     if (kind != DVT_U(DACVOX_LEAF_KIND) || leaf_log2 != (kind == DVT_LEAF_GEOM4 || kind == DVT_LEAF_COLOR4 ? 2u : 1u))
         return 0u;

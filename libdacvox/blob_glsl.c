@@ -24,6 +24,19 @@ dacvox_status dv_blob_glsl_defines(const uint32_t *words, char *text, size_t cap
     uint32_t inner = words[DV_BLOB_HDR_INNER_LEVELS], k;
     unsigned dac_levels = 1, unique = 0;
     int n;
+    /* a specialised shader places the directory records at this format's sizes; a later minor
+     * may grow the header or the records, which only the generic shader (reading both sizes
+     * from the blob) finds */
+    if (words[DV_BLOB_HDR_HEADER_WORDS] != DV_BLOB_HEADER_WORDS ||
+        words[DV_BLOB_HDR_DIR_RECORD_WORDS] != DV_BLOB_DIR_RECORD_WORDS) {
+        if (capacity) text[0] = '\0';
+        return dv_error(err, DACVOX_ERROR_UNSUPPORTED, "header", DV_BLOB_HDR_HEADER_WORDS,
+                        "format %u.%u with a %u-word header and %u-word directory records: this library "
+                        "specialises shaders for %u and %u (use the generic shader)",
+                        (unsigned)words[DV_BLOB_HDR_MAJOR], (unsigned)words[DV_BLOB_HDR_MINOR],
+                        (unsigned)words[DV_BLOB_HDR_HEADER_WORDS], (unsigned)words[DV_BLOB_HDR_DIR_RECORD_WORDS],
+                        DV_BLOB_HEADER_WORDS, DV_BLOB_DIR_RECORD_WORDS);
+    }
     for (k = 0; k < inner; k++) {
         uint32_t levels = dv_dac_desc_levels(dv_blob_dac_desc(words, k));
         if (levels > dac_levels) dac_levels = levels;

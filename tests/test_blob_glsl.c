@@ -1,8 +1,11 @@
 /* dacvox_blob_glsl_defines: the leaf kind of each layout, the deepest DAC, unique children and the
- * inner levels as the encoder chose them, the buffer-size contract, and errors on bad blobs.
+ * inner levels as the encoder chose them, the buffer-size contract, errors on bad blobs, and
+ * UNSUPPORTED for a later minor's layout (a grown header: the specialised shader's record
+ * offsets are 1.0's), which the library still reads.
  * (test_gpu_traverse traces every layout with these defines, and with less, through Mesa.) */
 #include "harness.h"
 #include "test_blob_common.h"
+#include "test_blob_later_minor.h"
 
 typedef struct layout {
     tb_layout lo;
@@ -72,6 +75,30 @@ static void check_layouts(const dacvox_voxel *v, size_t n)
             memset(small, 'x', sizeof small);
             CHECK_STATUS(dacvox_blob_glsl_defines(w, nw, small, len, &e), DACVOX_ERROR_BUFFER_TOO_SMALL);
             CHECK(small[0] == '\0');
+        }
+        /* a later minor's layout: read as 1.0 goes (the same voxels), but no specialisation */
+        {
+            dacvox_error e;
+            size_t ln = 0;
+            uint64_t count = 0, later_count = 0;
+            dacvox_voxel *dv = NULL;
+            uint32_t *later = tb_later_minor(w, nw, &ln);
+            CHECK(later != NULL);
+            if (later) {
+                CHECK_STATUS(dacvox_blob_validate(later, ln, NULL), DACVOX_OK);
+                CHECK_STATUS(dacvox_blob_decode_voxels(w, nw, NULL, &dv, &count, NULL), DACVOX_OK);
+                dacvox_free(NULL, dv);
+                dv = NULL;
+                CHECK_STATUS(dacvox_blob_decode_voxels(later, ln, NULL, &dv, &later_count, NULL), DACVOX_OK);
+                dacvox_free(NULL, dv);
+                CHECK_MSG(later_count == count && count > 0, "%s: later minor decodes %llu voxels, 1.0 %llu", lo->name,
+                          (unsigned long long)later_count, (unsigned long long)count);
+                memset(text, 'x', sizeof text);
+                CHECK_STATUS(dacvox_blob_glsl_defines(later, ln, text, sizeof text, &e), DACVOX_ERROR_UNSUPPORTED);
+                CHECK(text[0] == '\0');
+                CHECK_MSG(strstr(e.message, "generic shader") != NULL, "%s: message '%s'", lo->name, e.message);
+                free(later);
+            }
         }
         /* a damaged blob: the validator's status, and "" */
         {

@@ -3,6 +3,7 @@
  * exit codes, one-line errors, no file after a failed convert and an existing target intact. */
 #include "cli_capture.h"
 #include "harness.h"
+#include "test_blob_later_minor.h"
 #include "test_vox_builder.h"
 
 #include <stdlib.h>
@@ -241,6 +242,28 @@ int main(void)
         CHECK(tu_write_file(bad, bytes, n - 6));
         fails(a, "whole number of 32-bit words");
         fails(b, "signature");
+        free(bytes);
+    }
+    {   /* a later format minor's layout: info reads it, with no specialisation to give */
+        size_t n, ln = 0;
+        char *bytes = file_bytes(blob, &n);
+        uint32_t *w = (uint32_t *)malloc(n), *later = NULL;
+        const char *a[] = {"info", bad, NULL}, *b[] = {"info", "--json", bad, NULL};
+        CHECK(bytes && w && n % 4 == 0);
+        if (bytes && w) {
+            memcpy(w, bytes, n);
+            later = tb_later_minor(w, n / 4, &ln);
+        }
+        CHECK(later && tu_write_file(bad, later, 4 * ln));
+        o = ok(a);
+        CHECK_MSG(strstr(o, "dacvox blob 1.1") && strstr(o, "glsl defines:     none (a later format minor"),
+                  "info of a later minor gave '%s'", o);
+        free(o);
+        o = ok(b);
+        CHECK_MSG(strstr(o, "\"glsl_defines\": {}"), "info --json of a later minor gave '%s'", o);
+        free(o);
+        free(later);
+        free(w);
         free(bytes);
     }
     {   /* info and dump go by content, not by name */

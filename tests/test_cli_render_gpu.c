@@ -9,6 +9,7 @@
  * Skips (77) when no GL 4.3 context can be made (or the CLI was built without tools/gpu), after
  * the define checks. */
 #include "harness.h"
+#include "test_blob_later_minor.h"
 
 #include "cli.h"
 #include "cli_render.h"
@@ -168,6 +169,27 @@ static void check_specialization(void)
         cli_gpu_close(gpu);
     }
     printf("our blob's shader specialised per blob (three in turn) and generic: the CPU's images\n");
+    {
+        /* a later format minor's layout of the first: no specialisation, so the generic shader,
+         * and the CPU's image of the original (its traversal keeps the original words) */
+        cli_gpu *gpu = NULL;
+        dacvox_error e;
+        size_t ln = 0;
+        uint32_t *later = tb_later_minor(s[0].words, s[0].num_words, &ln), *words = s[0].words;
+        size_t num_words = s[0].num_words;
+        CHECK(later != NULL);
+        if (later && cli_gpu_open(&gpu, NULL, 0, &e) == DACVOX_OK) {
+            s[0].words = later;
+            s[0].num_words = ln;
+            compare(gpu, &s[0], CLI_OURS, 40.0, 1);
+            CHECK_MSG(!strcmp(cli_gpu_specialization(gpu, CLI_OURS), ""), "later minor: shader for '%s'",
+                      cli_gpu_specialization(gpu, CLI_OURS));
+            s[0].words = words;
+            s[0].num_words = num_words;
+            cli_gpu_close(gpu);
+        }
+        free(later);
+    }
     for (k = 0; k < 3; k++) cli_scene_free(&s[k]);
 }
 

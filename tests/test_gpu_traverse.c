@@ -10,10 +10,12 @@
  * alone and with the benchmark switches DVT_NODE_IN_REGISTERS and DVT_EXP_STACK_V, the
  * baselines by shaders whose stack has exactly their inner levels (DACVOX_INNER_LEVELS), and each
  * must be an empty scene to shaders specialised for less than it uses (another leaf kind, fewer
- * DAC levels, no unique children, one inner level fewer). Skips (77) only when no OpenGL 4.3
- * context can be created at all. */
+ * DAC levels, no unique children, one inner level fewer). A later format minor's layout of a blob
+ * (a grown header) gives the original's answers to the generic shader and none to the
+ * specialised one. Skips (77) only when no OpenGL 4.3 context can be created at all. */
 #include "dacvox/traverse.h"
 #include "harness.h"
+#include "test_blob_later_minor.h"
 #include "test_traverse_ref.h"
 #include "traverse.h"
 
@@ -46,7 +48,7 @@ static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",
  * timed alone on a card by bench/device_ab.sh; here each must give the CPU's answers) */
 static const char *const PROGRAM_DEFINES[PROGRAMS] = {
     "", "#define DACVOX_SHARED_LEVELS 1\n",
-    "#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n#define DVT_EXP_REC_CONST 1\n"
+    "#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n"
     "#define DVT_EXP_C2_BYTES 1\n#define DVT_EXP_FIELD2 1\n#define DVT_EXP_CHILD_SELECT 1\n",
     NULL /* BLOB_SPEC: per blob, spec_program */, NULL /* BLOB_SPEC_REGS: the same + DVT_NODE_IN_REGISTERS */,
     NULL /* BLOB_SPEC_STACK_V: the same + DVT_EXP_STACK_V */, "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n",
@@ -228,6 +230,29 @@ static void mismatches(gpu_state *g, const char *scene, const char *layout, cons
     }
 }
 
+/* The blob as a later minor lays it out (a header grown by 16 words): the generic shader, which
+ * reads the header's and records' sizes, must give the CPU's answers for the original; a shader
+ * specialised for the original (`spec`), which places the records at 1.0's sizes, none. */
+static void later_minor(gpu_state *g, const char *scene, const char *spec, const uint32_t *words, size_t num_words,
+                        const dacvox_traversal *tr, const dacvox_ray *rays, const int32_t *cells, size_t num_cells)
+{
+    size_t ln = 0;
+    uint32_t *later = tb_later_minor(words, num_words, &ln);
+    target t;
+    CHECK(later != NULL);
+    if (!later) return;
+    memset(&t, 0, sizeof t);
+    t.scene = scene;
+    t.layout = "later minor";
+    t.program = BLOB;
+    t.words = later;
+    t.num_words = ln;
+    t.tr = tr;
+    compare(g, &t, rays, RAYS, cells, num_cells);
+    expect_empty(g, spec, scene, t.layout, "a grown header", later, ln, rays, cells, num_cells);
+    free(later);
+}
+
 /* A baseline (SVDAG32 or thesis DAC: define) traced by a shader whose stack has its `inner`
  * levels, against the CPU; one level fewer is an empty scene. */
 static void baseline_depth(gpu_state *g, target *t, int program, const char *define, uint32_t inner,
@@ -347,6 +372,7 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
             compare(g, &t, rays, RAYS, cells, num_cells);
         }
         if (li < 2 || all) mismatches(g, name, lo->name, spec, words, num, rays, cells, num_cells);
+        if (li < 2) later_minor(g, name, spec, words, num, &trav, rays, cells, num_cells);
         dacvox_free(NULL, words);
     }
     {

@@ -198,7 +198,10 @@ DACVOX_API dacvox_status dacvox_blob_get_stats(const uint32_t *words, size_t num
  * children the blob does not have, sizes its per-ray stack for the blob's inner levels, and
  * traces faster; blobs that need more are empty scenes to it. Validates the blob
  * first (its status and *err on failure); BUFFER_TOO_SMALL when the lines do not fit capacity
- * bytes (DACVOX_GLSL_DEFINES_SIZE always suffices). text is "" on any failure. */
+ * bytes (DACVOX_GLSL_DEFINES_SIZE always suffices); UNSUPPORTED for a blob of a later format
+ * minor whose header or directory records are larger than this library's (a specialised shader
+ * places the records at this format's sizes: trace it with the generic shader). text is "" on
+ * any failure. */
 #define DACVOX_GLSL_DEFINES_SIZE 128
 DACVOX_API dacvox_status dacvox_blob_glsl_defines(const uint32_t *words, size_t num_words, char *text,
                                                   size_t capacity, dacvox_error *err);

@@ -339,7 +339,8 @@ static void print_text(FILE *o, const char *path, const dacvox_blob_stats *st, c
     fprintf(o, "  padding         %llu\n", (unsigned long long)st->bytes_padding);
     fprintf(o, "bits per voxel:   %.4f\n", st->bits_per_voxel);
     fputs("glsl defines:     ", o);
-    cli_print_defines(o, defines, ", ", "", " ");
+    if (defines[0]) cli_print_defines(o, defines, ", ", "", " ");
+    else fputs("none (a later format minor's layout: the generic shader reads it)", o);
     fputc('\n', o);
 }
 
@@ -362,7 +363,10 @@ int cli_blob_info(cli_ctx *ctx, int argc, char **argv)
     if (!path) return cli_fail(ctx, "info: missing input file");
     if (read_blob(ctx, path, &w, &n)) return 1;
     s = dacvox_blob_get_stats(w, n, &st, &e);
-    if (s == DACVOX_OK) s = dv_blob_glsl_defines(w, defines, sizeof defines, &e); /* validated just now */
+    if (s == DACVOX_OK) {
+        s = dv_blob_glsl_defines(w, defines, sizeof defines, &e); /* validated just now */
+        if (s == DACVOX_ERROR_UNSUPPORTED) s = DACVOX_OK;        /* no specialisation: defines "" */
+    }
     if (s == DACVOX_OK) {
         if (json) print_json(ctx->out, path, &st, defines);
         else print_text(ctx->out, path, &st, defines);

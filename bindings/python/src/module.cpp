@@ -1010,7 +1010,13 @@ py::dict blob_stats(const Blob &b)
     d["bytes"] = bytes;
     d["bits_per_voxel"] = st.bits_per_voxel;
     py::dict defines; // the "#define NAME VALUE" lines of blob_glsl_defines, in order
-    std::string text = blob_glsl_defines(b);
+    std::string text;
+    try {
+        text = blob_glsl_defines(b);
+    } catch (const failure &f) {
+        // a later format minor's layout: no specialisation, an empty dict (the generic shader)
+        if (f.status != DACVOX_ERROR_UNSUPPORTED) throw;
+    }
     for (size_t at = 0, end; (end = text.find('\n', at)) != std::string::npos; at = end + 1) {
         std::string line = text.substr(at + 8, end - at - 8); // after "#define "
         size_t space = line.find(' ');
@@ -1132,7 +1138,8 @@ PYBIND11_MODULE(_dacvox, m)
              "Renders an (H, W, 3) uint8 image; without eye/target the camera orbits the scene.")
         .def("stats", &blob_stats, "The figures of `dacvox info --json` as a dict (same keys, no 'file').")
         .def("glsl_defines", &blob_glsl_defines,
-             "The #define lines that specialise glsl/dacvox.glsl for this blob (put them before the include).")
+             "The #define lines that specialise glsl/dacvox.glsl for this blob (put them before the include); "
+             "UnsupportedError for a later format minor's layout, which only the generic shader reads.")
         .def_property_readonly("palette", [](const Blob &b) {
             py::array_t<uint8_t> a({py::ssize_t{256}, py::ssize_t{4}});
             std::memcpy(a.mutable_data(), b.palette().data(), 256 * 4);

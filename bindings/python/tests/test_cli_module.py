@@ -102,3 +102,32 @@ def test_stats_are_kept_and_fresh():
     again = blob.stats()
     assert again["voxels"] == 400 and again["glsl_defines"]["DACVOX_LEAF_KIND"] == 3
     assert blob.glsl_defines() == blob.glsl_defines() and blob.glsl_defines().startswith("#define DACVOX_LEAF_KIND 3\n")
+
+
+def later_minor(blob):
+    """The blob as a later minor of format 1 may lay it out: a header grown by 16 words (offsets
+    moved with it), minor 1, checksums off (tests/test_blob_later_minor.h does the same in C)."""
+    w = np.array(blob.words, dtype=np.uint32)
+    hw, inner, rec = int(w[4]), int(w[8]), int(w[21])
+    c = np.concatenate([w[:hw], np.zeros(16, np.uint32), w[hw:]])
+    c[3], c[4] = 1, hw + 16
+    c[6] &= ~np.uint32(0x8)  # DV_BLOB_FLAG_CHECKSUMS: both CRC words then 0
+    c[30] = c[31] = 0
+    for i in (5, 22, 23, 25, 28):  # total words and the header's section offsets
+        if c[i]:
+            c[i] += 16
+    for k in range(inner):  # each record's rank directories and DAC
+        for f in (5, 6, 8):
+            at = hw + 16 + k * rec + f
+            if c[at]:
+                c[at] += 16
+    return dacvox.Blob.from_bytes(c.astype("<u4").tobytes())
+
+
+def test_later_minor_layout_has_no_specialisation():
+    blob = dacvox.build(dacvox.generate("terrain", size=40))
+    later = later_minor(blob)
+    assert np.array_equal(later.voxels(), blob.voxels())
+    assert later.stats()["glsl_defines"] == {} and later.stats()["voxels"] == blob.stats()["voxels"]
+    with pytest.raises(dacvox.UnsupportedError, match="generic shader"):
+        later.glsl_defines()
