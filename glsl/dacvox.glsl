@@ -592,24 +592,30 @@ DVT_FN dvt_uint dvt_specialization_fits(DVT_BUF_PARAM dvt_uint kind, dvt_uint le
     DVT_UNUSED(leaf_log2);
 #endif
 #if defined(DVT_NO_UNIQUE) || (defined(DACVOX_DAC_LEVELS) && DACVOX_DAC_LEVELS < 8)
+    if (inner == 0u) return 1u; /* an empty scene: no record to read */
     {
-        dvt_uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS);
-        dvt_uint words = DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
-        for (dvt_uint k = 0u; k < DVT_CHECK_INNER(inner); k++) {
+        /* Records at constant offsets (their sizes were checked above) over a constant count,
+         * none of the reads waiting for another: they go out together, not one record after
+         * the other (the scan is per query: skipping it altogether was 1.08x faster on an
+         * H100 with the loop of dependent reads, 1.04x with this one).
+         * Entries past the blob's levels read its last record again, which is in the blob. */
+        dvt_uint fits = 1u;
+        for (dvt_uint k = 0u; k < DVT_MAX_INNER; k++) {
+            dvt_uint rec = DV_BLOB_HEADER_WORDS + (k < inner ? k : inner - 1u) * DV_BLOB_DIR_RECORD_WORDS;
 #ifdef DVT_NO_UNIQUE
-            if (DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE) != 0u) return 0u;
+            if (DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE) != 0u) fits = 0u;
 #endif
 #if defined(DACVOX_DAC_LEVELS) && DACVOX_DAC_LEVELS < 8
             if (dvt_dac_width(DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_LO), DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_HI), DVT_DAC_MAX) != 0u)
-                return 0u;
+                fits = 0u;
 #endif
-            rec = rec + words;
         }
+        return fits;
     }
 #else
     DVT_UNUSED(inner);
-#endif
     return 1u;
+#endif
 }
 #endif
 
