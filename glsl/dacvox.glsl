@@ -153,6 +153,10 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #error "dacvox.glsl: DACVOX_DAC_LEVELS is 1..8"
 #endif
 #define DVT_DAC_MAX DVT_U(DACVOX_DAC_LEVELS)
+#if DACVOX_DAC_LEVELS == 1
+/* every level's pointers a plain array: a node carries its children's addresses (dvt_node) */
+#define DVT_PLAIN_NODES
+#endif
 #else
 #define DVT_DAC_MAX 8u
 #endif
@@ -228,7 +232,7 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 /* Fields of one inner level's descriptor (DVT_LEVEL(k, field)). */
 #define DVT_L_RANK 0u        /* child-mask rank directory base */
 #define DVT_L_URANK 1u       /* unique-mask rank directory base */
-#define DVT_L_UNIQUE 2u      /* unique children (0: no unique-mask directory) */
+/* field 2 is unused: a level has unique children exactly when its URANK base is not 0 */
 #define DVT_L_SHARED 3u      /* index of the first unique entry of the level below */
 #define DVT_L_DAC 4u         /* the shared children's DAC: level 0 base */
 #define DVT_L_WIDTHS_LO 5u   /* its chunk widths, levels 0..3 */
@@ -261,6 +265,10 @@ DVT_TYPEDEF(dvt_scene)
  * all read when the node is fetched.
  *   blob:    a = child-mask rank base, b = unique rank base, bits 8..15 the unique mask (a
  *            shader specialised for no unique children keeps two words per node on its stack);
+ *            specialised for plain arrays (DVT_PLAIN_NODES), resolved further at the fetch, so
+ *            that finding a child reads no level record: a = the word of the node's first
+ *            stored pointer, bits 16..20 its first bit there, bits 24..29 the pointer width,
+ *            b = the entry of the level below of its first unique child;
  *   SVDAG32: a = the node's word;
  *   thesis:  a = the node's word index in the thesis array (its header is DAC value a).
  * (Until the fifth session a blob node was fetched in two steps, the rank bases only when a ray
@@ -409,7 +417,6 @@ DVT_FN dvt_uint dvt_level_source(DVT_BUF_PARAM dvt_uint k, dvt_uint f)
     dvt_uint rec = DVT_READ_HDR(DV_BLOB_HDR_HEADER_WORDS) + k * DVT_READ_HDR(DV_BLOB_HDR_DIR_RECORD_WORDS);
     if (f == DVT_L_RANK) return DVT_READ_HDR(rec + DV_BLOB_DIR_RANK_BASE);
     if (f == DVT_L_URANK) return DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE_RANK_BASE);
-    if (f == DVT_L_UNIQUE) return DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE);
     if (f == DVT_L_SHARED) return DVT_READ_HDR(rec + DV_BLOB_DIR_SHARED);
     if (f == DVT_L_DAC) return DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_BASE);
     if (f == DVT_L_WIDTHS_LO) return DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_LO);
@@ -446,8 +453,7 @@ void dacvox_load_levels()
 struct dvt_level {
     dvt_uint k;
     dvt_uint rank;   /* child-mask rank directory */
-    dvt_uint urank;  /* unique-mask rank directory */
-    dvt_uint unique; /* unique children (0: no unique-mask directory) */
+    dvt_uint urank;  /* unique-mask rank directory (0: the level has no unique children) */
     dvt_uint first_unique; /* DV_BLOB_DIR_SHARED: index of the first unique entry below */
     dvt_uint dac;    /* the shared children's DAC: level 0 */
     dvt_uint wlo;    /* its widths, levels 0..3 and 4..7 */
@@ -463,7 +469,6 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
     l.k = k;
     l.rank = 0u;
     l.urank = 0u;
-    l.unique = 0u;
     l.first_unique = 0u;
     l.dac = 0u;
     l.wlo = 0u;
@@ -478,7 +483,6 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
     l.k = k;
     l.rank = 0u;
     l.urank = 0u;
-    l.unique = 0u;
     l.first_unique = 0u;
     l.dac = DVT_READ_HDR(DVT_THESIS_DAC_BASE);
     l.wlo = DVT_READ_HDR(DVT_THESIS_DAC_WIDTHS_LO);
@@ -495,7 +499,6 @@ DVT_FN dvt_level dvt_level_get(DVT_BUF_PARAM dvt_uint k)
     l.k = k;
     l.rank = DVT_LEVEL(k, DVT_L_RANK);
     l.urank = DVT_LEVEL(k, DVT_L_URANK);
-    l.unique = DVT_LEVEL(k, DVT_L_UNIQUE);
     l.first_unique = DVT_LEVEL(k, DVT_L_SHARED);
     l.dac = DVT_LEVEL(k, DVT_L_DAC);
     l.wlo = DVT_LEVEL(k, DVT_L_WIDTHS_LO);
@@ -520,7 +523,6 @@ dvt_level dvt_level_get(uint k)
     l.k = k;
     l.rank = DVT_READ_HDR(rec + DV_BLOB_DIR_RANK_BASE);
     l.urank = DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE_RANK_BASE);
-    l.unique = DVT_READ_HDR(rec + DV_BLOB_DIR_UNIQUE);
     l.first_unique = DVT_READ_HDR(rec + DV_BLOB_DIR_SHARED);
     l.dac = DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_BASE);
     l.wlo = DVT_READ_HDR(rec + DV_BLOB_DIR_DAC_WIDTHS_LO);
@@ -922,10 +924,25 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
     n.a = dvt_rank_base(DVT_BUF_ARG lv.rank, word, w, j);
     n.b = 0u;
 #ifndef DVT_NO_UNIQUE
-    if (lv.unique != 0u) {
+    /* the unique-mask directory exists exactly when the level has unique children (validated),
+     * so its base says whether it does: one record read fewer per fetch */
+    if (lv.urank != 0u) {
         dvt_uint uw = DVT_READ(lv.urank + word);
         n.mask = n.mask | (((uw >> (8u * j)) & 0xFFu) << 8);
         n.b = dvt_rank_base(DVT_BUF_ARG lv.urank, word, uw, j);
+    }
+#endif
+#ifdef DVT_PLAIN_NODES
+    {
+        /* where its shared children's pointers start (entry a - b of the level's plain array,
+         * b bits each) and its first unique child, while the level's record is at hand: a
+         * descent then reads the pointer straight away, not the record first (one dependent
+         * read fewer; docs/PERFORMANCE.md) */
+        dvt_uint b = dvt_dac_width(lv.wlo, lv.whi, 0u);
+        dvt_uint first = n.a - n.b;
+        n.mask = n.mask | ((((first & 31u) * b) & 31u) << 16) | (b << 24);
+        n.a = lv.dac + (first >> 5) * b + (((first & 31u) * b) >> 5);
+        n.b = lv.first_unique + n.b;
     }
 #endif
     return n;
@@ -942,7 +959,18 @@ DVT_FN dvt_node dvt_root(DVT_BUF_PARAM dvt_level lv, dvt_scene s)
 DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 {
     dvt_uint below = (1u << c) - 1u;
-#ifdef DVT_NO_UNIQUE
+#ifdef DVT_PLAIN_NODES
+    /* the node's resolved addresses (dvt_fetch_node): no read of the level's record */
+    dvt_uint umask = (n.mask >> 8) & 0xFFu;
+    dvt_uint u = DVT_POPCOUNT8(umask & below);
+    dvt_uint b = (n.mask >> 24) & 0x3Fu;
+    dvt_uint bit;
+    DVT_UNUSED(lv);
+    if (((umask >> c) & 1u) != 0u) return n.b + u;
+    if (b == 0u) return 0u; /* no pointer stored: every one is 0 */
+    bit = ((n.mask >> 16) & 31u) + (DVT_POPCOUNT8(n.mask & 0xFFu & below) - u) * b;
+    return dvt_read_field(DVT_BUF_ARG n.a + (bit >> 5), bit & 31u, b);
+#elif defined(DVT_NO_UNIQUE)
     return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below));
 #else
     dvt_uint umask = (n.mask >> 8) & 0xFFu;
