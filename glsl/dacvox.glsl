@@ -125,17 +125,15 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 
 /* Where the step loop keeps the current inner node. The SVDAG32 and thesis readers: in
  * registers, taken back from the stack on a pop; our blob's: read from the stack at every step
- * (DVT_EXP_STACK_V: in registers, with only node indices on the stack, fetched again on a pop).
- * Each is the faster one for its reader on an H100 (registers: SVDAG32 1.55x-1.65x and thesis
- * 1.05x faster; our blob's three-word node 1.12x slower, side by side: docs/PERFORMANCE.md).
- * The steps, the reads of the scene and the answers are the same either way. */
+ * (DVT_NODE_IN_REGISTERS, a benchmark switch for it: in registers too). Each is the faster one
+ * for its reader on an H100 (registers: SVDAG32 1.55x-1.65x and thesis 1.05x faster; our blob's
+ * node 0.86x-1.02x with the specialised shader, side by side: docs/PERFORMANCE.md). A stack of
+ * node indices only, each node fetched again on a pop, and stack arrays forced into registers
+ * were slower on the card too. The steps, the reads of the scene and the answers are the same
+ * either way. */
 #if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS)
 #define DVT_NODE_IN_REGISTERS
-#elif defined(DVT_EXP_STACK_V)
-#define DVT_NODE_IN_REGISTERS
-#define DVT_STACK_V
 #endif
-/* DVT_EXP_* switches below are measurement experiments, off unless defined: glsl/README.md. */
 
 /* Specialisation (top of the file): DVT_DAC_MAX DAC levels at most; DVT_NO_UNIQUE when no level
  * has unique children. The readers test these as constants. */
@@ -554,18 +552,9 @@ DVT_FN dvt_uint dvt_rank_base(DVT_BUF_PARAM dvt_uint base, dvt_uint word, dvt_ui
 /* Bits [bit, bit + b) from word w on (b in 1..32); the second word only when they reach it. */
 DVT_FN dvt_uint dvt_read_field(DVT_BUF_PARAM dvt_uint w, dvt_uint bit, dvt_uint b)
 {
-#ifdef DVT_EXP_FIELD2
-    /* no branch: the second read is of word w again when the field ends in w */
-    dvt_uint two = bit + b > 32u ? 1u : 0u;
-    dvt_uint hi = DVT_READ(w + two);
-    dvt_uint v = DVT_READ(w) >> bit;
-    if (two != 0u) v = v | (hi << (32u - bit));
-    return v & (0xFFFFFFFFu >> (32u - b));
-#else
     dvt_uint v = DVT_READ(w) >> bit;
     if (bit + b > 32u) v = v | (DVT_READ(w + 1u) << (32u - bit));
     return v & (0xFFFFFFFFu >> (32u - b));
-#endif
 }
 
 DVT_FN dvt_uint dvt_dac_width(dvt_uint lo, dvt_uint hi, dvt_uint l)
@@ -975,16 +964,8 @@ DVT_FN dvt_uint dvt_child(DVT_BUF_PARAM dvt_level lv, dvt_node n, dvt_uint c)
 #else
     dvt_uint umask = (n.mask >> 8) & 0xFFu;
     dvt_uint urank = n.b + DVT_POPCOUNT8(umask & below);
-#ifdef DVT_EXP_CHILD_SELECT
-    /* no branch: the DAC is read for a unique child too (an index below its count) */
-    dvt_uint si = n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below) - urank;
-    dvt_uint unique = (umask >> c) & 1u;
-    dvt_uint shared_v = dvt_dac_get(DVT_BUF_ARG lv, unique != 0u ? 0u : si);
-    return unique != 0u ? lv.first_unique + urank : shared_v;
-#else
     if (((umask >> c) & 1u) != 0u) return lv.first_unique + urank;
     return dvt_dac_get(DVT_BUF_ARG lv, n.a + DVT_POPCOUNT8(n.mask & 0xFFu & below) - urank);
-#endif
 #endif
 }
 
@@ -1024,14 +1005,7 @@ DVT_FN dvt_leaf dvt_fetch_leaf(DVT_BUF_PARAM dvt_scene s, dvt_uint v)
 /* Occupancy bit of cell u (coordinates inside the leaf, 0..side-1). */
 DVT_FN dvt_uint dvt_leaf_cell_bit(dvt_uint leaf_log2, dvt_uint kind, dvt_leaf f, dvt_uvec3 u)
 {
-#if defined(DVT_EXP_C2_BYTES) && !defined(DACVOX_THESIS) /* thesis leaves keep an index in c0 */
-    if (kind == DVT_LEAF_COLOR2) {
-        dvt_uint cell = u.x + 2u * u.y + 4u * u.z;
-        return (((cell < 4u ? f.c0 : f.c1) >> (8u * (cell & 3u))) & 0xFFu) != 0u ? 1u : 0u;
-    }
-#else
     DVT_UNUSED(kind);
-#endif
     if (leaf_log2 == 1u) return (f.lo >> (u.x + 2u * u.y + 4u * u.z)) & 1u;
     {
         dvt_uint bit = u.x + 4u * u.y + 16u * u.z;
@@ -1174,19 +1148,12 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_node n;
     dvt_level lv;
     dvt_leaf f;
-#ifdef DVT_STACK_V
-    dvt_uint stack_v[DVT_MAX_INNER];
-#else
     dvt_uint stack_mask[DVT_MAX_INNER];
     dvt_uint stack_a[DVT_MAX_INNER];
-#endif
 #ifndef DACVOX_SVDAG32
-#if !defined(DVT_NO_UNIQUE) && !defined(DVT_STACK_V)
+#ifndef DVT_NO_UNIQUE
     dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
 #endif
-#endif
-#ifdef DVT_EXP_MASK_REG
-    dvt_uint cur_mask;
 #endif
     DVT_CHECK_STEPS_INIT(s);
 
@@ -1233,18 +1200,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     lm = (1u << s.leaf_log2) - 1u;
     lv = dvt_level_get(DVT_BUF_ARG 0u);
     n = dvt_root(DVT_BUF_ARG lv, s);
-#ifdef DVT_STACK_V
-    stack_v[0] = 0u;
-#else
     stack_mask[0] = n.mask;
-#ifdef DVT_EXP_MASK_REG
-    cur_mask = n.mask;
-#endif
     stack_a[0] = n.a;
 #ifndef DACVOX_SVDAG32
 #ifndef DVT_NO_UNIQUE
     stack_b[0] = n.b;
-#endif
 #endif
 #endif
     f.lo = 0u;
@@ -1270,8 +1230,6 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
         if (h >= s.leaf_log2) {
 #ifdef DVT_NODE_IN_REGISTERS
             occupied = (n.mask >> co) & 1u;
-#elif defined(DVT_EXP_MASK_REG)
-            occupied = (cur_mask >> co) & 1u;
 #else
             occupied = (stack_mask[dp] >> co) & 1u;
 #endif
@@ -1293,9 +1251,6 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 r.hit = 1u;
                 r.t = kt;
                 if (occlusion_only == 0u) {
-#ifdef DVT_EXP_ORG_AT_HIT
-                    s.org = dvt_read_scene(DVT_BUF_ONLY_ARG).org;
-#endif
                     r.cell.x = s.org.x + DVT_I(ax.neg != 0u ? side - 1u - p.x : p.x);
                     r.cell.y = s.org.y + DVT_I(ay.neg != 0u ? side - 1u - p.y : p.y);
                     r.cell.z = s.org.z + DVT_I(az.neg != 0u ? side - 1u - p.z : p.z);
@@ -1325,17 +1280,10 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 if (h > s.leaf_log2) { /* the child is an inner node too */
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
                     n = dvt_fetch_node(DVT_BUF_ARG lv, v);
-#ifdef DVT_STACK_V
-                    stack_v[dp + 1u] = v;
-#else
                     stack_mask[dp + 1u] = n.mask;
-#ifdef DVT_EXP_MASK_REG
-                    cur_mask = n.mask;
-#endif
                     stack_a[dp + 1u] = n.a;
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
                     stack_b[dp + 1u] = n.b;
-#endif
 #endif
                 } else {
                     f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
@@ -1367,17 +1315,8 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             if (((pa >> h) & 1u) != 0u) {
                 h = h + DVT_FIND_LSB(~(pa >> h));
                 if (h >= s.levels) return r;
-#if defined(DVT_EXP_MASK_REG) && !defined(DVT_NODE_IN_REGISTERS)
-                if (h >= s.leaf_log2) cur_mask = stack_mask[s.levels - 1u - h];
-#endif
 #ifdef DVT_NODE_IN_REGISTERS
                 dp = s.levels - 1u - h; /* the node there comes back from the stack */
-#ifdef DVT_STACK_V
-                /* fetched again, unless the ray only left a leaf for a sibling (h = leaf_log2
-                 * can only be reached from inside a leaf): n is still their parent */
-                if (h > s.leaf_log2)
-                    n = dvt_fetch_node(DVT_BUF_ARG dvt_level_get(DVT_BUF_ARG dp), stack_v[dp]);
-#else
                 if (h >= s.leaf_log2) {
                     n.mask = stack_mask[dp];
                     n.a = stack_a[dp];
@@ -1385,7 +1324,6 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                     n.b = stack_b[dp];
 #endif
                 }
-#endif
 #endif
                 size = 1u << h;
                 p.x = p.x & ~(size - 1u);

@@ -7,7 +7,7 @@
  * (DACVOX_SHARED_LEVELS), the SVDAG32 baseline (DACVOX_SVDAG32), the thesis DAC baseline
  * (DACVOX_THESIS: every ray's hit equal to the CPU thesis mode's), any-hit queries and point
  * lookups. Every blob is also traced by a shader specialised for it (dacvox_blob_glsl_defines),
- * alone and with the benchmark switches DVT_NODE_IN_REGISTERS and DVT_EXP_STACK_V, the
+ * alone and with the benchmark switch DVT_NODE_IN_REGISTERS, the
  * baselines by shaders whose stack has exactly their inner levels (DACVOX_INNER_LEVELS), and each
  * must be an empty scene to shaders specialised for less than it uses (another leaf kind, fewer
  * DAC levels, no unique children, one inner level fewer). A later format minor's layout of a blob
@@ -29,29 +29,21 @@ int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (n
 #define RAYS 10000
 
 enum {
-    BLOB, BLOB_SHARED, BLOB_EXP, BLOB_SPEC, BLOB_SPEC_REGS, BLOB_SPEC_STACK_V, SVDAG32, THESIS, SVDAG32_DEPTH,
-    THESIS_DEPTH, PROGRAMS
+    BLOB, BLOB_SHARED, BLOB_SPEC, BLOB_SPEC_REGS, SVDAG32, THESIS, SVDAG32_DEPTH, THESIS_DEPTH, PROGRAMS
 };
 /* the programs from BLOB_SPEC on but SVDAG32 and THESIS are set per blob (spec_program) */
 #define PER_BLOB(p) ((p) >= BLOB_SPEC && (p) != SVDAG32 && (p) != THESIS)
 static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",
                                                     "blob, shared-memory levels",
-                                                    "blob, experimental switches",
                                                     "blob, specialised",
                                                     "blob, specialised, node in registers",
-                                                    "blob, specialised, stack of node indices",
                                                     "svdag32",
                                                     "thesis DAC",
                                                     "svdag32, stack of its depth",
                                                     "thesis DAC, stack of its depth"};
-/* BLOB_EXP: every DVT_EXP_* switch of glsl/dacvox.glsl at once (docs/PERFORMANCE.md: each is
- * timed alone on a card by bench/device_ab.sh; here each must give the CPU's answers) */
 static const char *const PROGRAM_DEFINES[PROGRAMS] = {
-    "", "#define DACVOX_SHARED_LEVELS 1\n",
-    "#define DVT_EXP_MASK_REG 1\n#define DVT_EXP_ORG_AT_HIT 1\n"
-    "#define DVT_EXP_C2_BYTES 1\n#define DVT_EXP_FIELD2 1\n#define DVT_EXP_CHILD_SELECT 1\n",
-    NULL /* BLOB_SPEC: per blob, spec_program */, NULL /* BLOB_SPEC_REGS: the same + DVT_NODE_IN_REGISTERS */,
-    NULL /* BLOB_SPEC_STACK_V: the same + DVT_EXP_STACK_V */, "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n",
+    "", "#define DACVOX_SHARED_LEVELS 1\n", NULL /* BLOB_SPEC: per blob, spec_program */,
+    NULL /* BLOB_SPEC_REGS: the same + DVT_NODE_IN_REGISTERS */, "#define DACVOX_SVDAG32 1\n", "#define DACVOX_THESIS 1\n",
     NULL /* SVDAG32_DEPTH: + DACVOX_INNER_LEVELS */, NULL /* THESIS_DEPTH: likewise */};
 
 /* Specialised programs, compiled once per set of defines. */
@@ -348,19 +340,17 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
         CHECK_STATUS(dacvox_blob_glsl_defines(words, num, spec, sizeof spec, NULL), DACVOX_OK);
         g->program[BLOB_SPEC] = spec_program(g, spec);
         {
-            /* the benchmark switches that keep the current node in registers, and with it only
-             * node indices on the stack (bench/device_variants.txt) */
+            /* the benchmark switch that keeps the current node in registers
+             * (bench/device_variants.txt) */
             char regs[2 * DACVOX_GLSL_DEFINES_SIZE];
             snprintf(regs, sizeof regs, "#define DVT_NODE_IN_REGISTERS 1\n%s", spec);
             g->program[BLOB_SPEC_REGS] = spec_program(g, regs);
-            snprintf(regs, sizeof regs, "#define DVT_EXP_STACK_V 1\n%s", spec);
-            g->program[BLOB_SPEC_STACK_V] = spec_program(g, regs);
         }
         g->saw_deep_dac |= strstr(spec, "DACVOX_DAC_LEVELS 1\n") == NULL;
         g->saw_dac2 |= strstr(spec, "DACVOX_DAC_LEVELS 2\n") != NULL; /* its own straight reader */
         g->saw_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 1\n") != NULL;
         g->saw_no_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 0\n") != NULL;
-        for (p = BLOB; p <= BLOB_SPEC_STACK_V; p++) {
+        for (p = BLOB; p <= BLOB_SPEC_REGS; p++) {
             if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
             memset(&t, 0, sizeof t);
             t.scene = name;
