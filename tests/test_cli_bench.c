@@ -5,10 +5,14 @@
  * (same rays and hits per device, path and ray kind; warm-up not counted); --no-baseline leaves
  * ours alone; --warmup-seconds out of range and --variant without --gpu are refused; a blob of
  * more cells than a decode may hold (2^25) gets its baselines from its cubes, the same as the
- * generated scene's. */
+ * generated scene's, and a blob's one-colour cubes (FULL bricks) keep their colour in them. */
 #include "harness.h"
 
 #include "cli_capture.h"
+#include "cli_render.h"
+#include "traverse.h"
+
+#include <stdlib.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -276,6 +280,72 @@ static void wide_blob(void)
     remove(path);
 }
 
+/* A 64^3 cube of colour 5 and a voxel of colour 9 beside it, as a .dacvox file: its baselines
+ * are rebuilt brick by brick (32^3), the cube's bricks FULL ones, and every cell of the box must
+ * read the same in the thesis DAC (colour) and SVDAG32 (occupancy) as in the blob. */
+static void full_bricks(void)
+{
+    const char *path = tu_tmp_path("full.dacvox");
+    const size_t n = 64 * 64 * 64 + 1, cells = 72 * 64 * 64;
+    dacvox_voxel *v = (dacvox_voxel *)calloc(n, sizeof *v);
+    int32_t *c = (int32_t *)malloc(3 * cells * sizeof *c);
+    uint8_t *ours = (uint8_t *)malloc(cells), *thesis = (uint8_t *)malloc(cells), *sv = (uint8_t *)malloc(cells);
+    uint32_t *w = NULL;
+    size_t nw = 0, i, bad_thesis = 0, bad_sv = 0, fives = 0;
+    cli_scene s;
+    cli_scene_request req;
+    cli_ctx ctx;
+    CHECK(v && c && ours && thesis && sv);
+    if (!v || !c || !ours || !thesis || !sv) goto done;
+    for (i = 0; i + 1 < n; i++) {
+        v[i].x = (int32_t)(i & 63);
+        v[i].y = (int32_t)((i >> 6) & 63);
+        v[i].z = (int32_t)(i >> 12);
+        v[i].c = 5;
+    }
+    v[n - 1].x = 70;
+    v[n - 1].y = 3;
+    v[n - 1].z = 3;
+    v[n - 1].c = 9;
+    CHECK_STATUS(dacvox_blob_from_voxels(v, n, NULL, NULL, NULL, &w, &nw, NULL), DACVOX_OK);
+    CHECK_STATUS(dacvox_blob_write_file(path, w, nw, NULL), DACVOX_OK);
+    dacvox_free(NULL, w);
+    memset(&req, 0, sizeof req);
+    req.want_svdag32 = req.want_thesis = 1;
+    ctx.out = stdout;
+    ctx.err = stderr;
+    if (cli_scene_load(&ctx, path, &req, &s)) {
+        CHECK_MSG(0, "cannot load %s", path);
+        goto done;
+    }
+    CHECK(s.have_svdag32 && s.have_thesis);
+    for (i = 0; i < cells; i++) { /* x in 0..71, y and z in 0..63 */
+        c[3 * i] = (int32_t)(i % 72);
+        c[3 * i + 1] = (int32_t)((i / 72) & 63);
+        c[3 * i + 2] = (int32_t)(i / (72 * 64));
+    }
+    CHECK_STATUS(dacvox_trace_lookups(&s.traversal, c, cells, ours, NULL, NULL), DACVOX_OK);
+    if (s.have_thesis) CHECK_STATUS(dv_thesis_trace_lookups(&s.thesis, c, cells, thesis, NULL), DACVOX_OK);
+    if (s.have_svdag32) CHECK_STATUS(dv_svdag32_trace_lookups(&s.svdag32, c, cells, sv, NULL), DACVOX_OK);
+    for (i = 0; i < cells; i++) {
+        fives += ours[i] == 5;
+        bad_thesis += s.have_thesis && thesis[i] != ours[i];
+        bad_sv += s.have_svdag32 && (sv[i] != 0) != (ours[i] != 0);
+    }
+    CHECK_MSG(fives == n - 1 && ours[3 * 72 * 64 + 3 * 72 + 70] == 9, "the blob holds %lu cells of colour 5",
+              (unsigned long)fives);
+    CHECK_MSG(bad_thesis == 0 && bad_sv == 0, "%lu cells differ in the thesis DAC, %lu in SVDAG32",
+              (unsigned long)bad_thesis, (unsigned long)bad_sv);
+    cli_scene_free(&s);
+done:
+    remove(path);
+    free(v);
+    free(c);
+    free(ours);
+    free(thesis);
+    free(sv);
+}
+
 int main(void)
 {
     bench(1);
@@ -284,5 +354,6 @@ int main(void)
     warmup_seconds();
     big_blob();
     wide_blob();
+    full_bricks();
     return tu_finish("test_cli_bench");
 }
