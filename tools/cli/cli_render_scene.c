@@ -173,15 +173,24 @@ static dacvox_status blob_brick(void *user, int32_t x0, int32_t y0, int32_t z0, 
  * scene is 2^18 bricks. */
 #define CLI_BASELINE_MAX_BRICKS ((uint64_t)1 << 20)
 
-/* The blob's cells rebuilt as a DAG of the baseline's kind (o): brick by brick over its box, so
- * in the memory of one brick whatever the blob's size. The same DAG as from its voxels. */
-static int dag_from_blob(cli_ctx *ctx, const char *spec, const cli_scene *s, const dacvox_build_options *o,
-                         dacvox_dag **dag)
+/* The blob's cells rebuilt as the baselines' DAGs, dag[0] SVDAG32's (geometry, 4^3 leaves) when
+ * want[0], dag[1] the thesis DAC's (colour, 2^3 leaves) when want[1]: brick by brick over its
+ * box, each brick decoded once for both, so in the memory of one brick whatever the blob's size.
+ * The same DAGs as from its voxels. */
+static int dags_from_blob(cli_ctx *ctx, const char *spec, const cli_scene *s, const int want[2], dacvox_dag *dag[2])
 {
+    dacvox_dag_builder *b[2] = {NULL, NULL};
+    dacvox_build_options o[2];
     dacvox_error e;
-    dacvox_status st;
+    dacvox_status st = DACVOX_OK;
+    const char *why = NULL; /* a failure of this function's own, else e says it */
+    uint8_t *cells = NULL;
     uint64_t bricks = 1;
-    int a;
+    int64_t x, y, z;
+    int a, k;
+    dag[0] = dag[1] = NULL;
+    baseline_build_options(&o[0]);
+    thesis_build_options(&o[1]);
     for (a = 0; a < 3 && s->voxels; a++)
         bricks *= ((uint64_t)((int64_t)s->bbox_max[a] - s->bbox_min[a]) + CLI_BRICK_SIDE) / CLI_BRICK_SIDE;
     if (bricks > CLI_BASELINE_MAX_BRICKS)
@@ -189,32 +198,59 @@ static int dag_from_blob(cli_ctx *ctx, const char *spec, const cli_scene *s, con
                         "%s: no baseline: its box holds %llu bricks of %u^3 cells, more than the %llu a baseline is "
                         "rebuilt from (bench --no-baseline, or render and trace without --baseline)",
                         spec, (unsigned long long)bricks, CLI_BRICK_SIDE, (unsigned long long)CLI_BASELINE_MAX_BRICKS);
-    st = s->voxels == 0 ? dacvox_dag_build_voxels(NULL, 0, o, dag, &e)
-                        : dacvox_dag_build_bricks(s->bbox_min, s->bbox_max, CLI_BRICK_SIDE, blob_brick, s->words, o,
-                                                  dag, &e);
-    return st == DACVOX_OK ? 0 : cli_fail_status(ctx, spec, st, &e);
+    if (s->voxels == 0) {
+        for (k = 0; k < 2 && st == DACVOX_OK; k++)
+            if (want[k]) st = dacvox_dag_build_voxels(NULL, 0, &o[k], &dag[k], &e);
+    } else {
+        cells = (uint8_t *)malloc((size_t)CLI_BRICK_SIDE * CLI_BRICK_SIDE * CLI_BRICK_SIDE);
+        if (!cells) {
+            st = DACVOX_ERROR_OUT_OF_MEMORY;
+            why = "out of memory for a brick";
+        }
+        for (k = 0; k < 2 && st == DACVOX_OK; k++)
+            if (want[k]) st = dacvox_dag_builder_create(s->bbox_min, s->bbox_max, CLI_BRICK_SIDE, &o[k], &b[k], &e);
+        /* the bricks' corners in z, y, x order, as dacvox_dag_build_bricks visits them */
+        for (z = s->bbox_min[2]; z <= s->bbox_max[2] && st == DACVOX_OK; z += CLI_BRICK_SIDE)
+            for (y = s->bbox_min[1]; y <= s->bbox_max[1] && st == DACVOX_OK; y += CLI_BRICK_SIDE)
+                for (x = s->bbox_min[0]; x <= s->bbox_max[0] && st == DACVOX_OK; x += CLI_BRICK_SIDE) {
+                    dacvox_brick_kind kind;
+                    uint8_t fill;
+                    st = blob_brick(s->words, (int32_t)x, (int32_t)y, (int32_t)z, CLI_BRICK_SIDE, cells, &kind, &fill);
+                    if (st != DACVOX_OK) why = "cannot decode the blob's cells for its baselines";
+                    for (k = 0; k < 2 && st == DACVOX_OK; k++) {
+                        if (!b[k] || kind == DACVOX_BRICK_EMPTY) continue;
+                        st = kind == DACVOX_BRICK_FULL
+                                 ? dacvox_dag_builder_add_uniform(b[k], (int32_t)x, (int32_t)y, (int32_t)z, fill, &e)
+                                 : dacvox_dag_builder_add_dense(b[k], (int32_t)x, (int32_t)y, (int32_t)z, cells, &e);
+                    }
+                }
+        for (k = 0; k < 2 && st == DACVOX_OK; k++)
+            if (b[k]) st = dacvox_dag_builder_finish(b[k], &dag[k], &e);
+        for (k = 0; k < 2; k++) dacvox_dag_builder_destroy(b[k]);
+        free(cells);
+    }
+    if (st == DACVOX_OK) return 0;
+    for (k = 0; k < 2; k++) {
+        dacvox_dag_destroy(dag[k]);
+        dag[k] = NULL;
+    }
+    return why ? cli_fail(ctx, "%s: %s (%s)", spec, why, dacvox_status_string(st)) : cli_fail_status(ctx, spec, st, &e);
 }
 
 static int load_blob(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
 {
-    dacvox_build_options o;
-    dacvox_dag *dag = NULL;
+    dacvox_dag *dag[2] = {NULL, NULL};
     dacvox_error e;
+    const int want[2] = {req->want_svdag32, req->want_thesis};
     dacvox_status st = dacvox_blob_read_file(spec, NULL, &out->words, &out->num_words, &e);
     int rc = 0;
     if (st != DACVOX_OK) return cli_fail_status(ctx, spec, st, &e);
     blob_box(out);
-    if (req->want_svdag32) {
-        baseline_build_options(&o);
-        if (dag_from_blob(ctx, spec, out, &o, &dag)) return 1;
-        rc = svdag_from_dag(ctx, spec, dag, out); /* frees dag */
-    }
-    if (!rc && req->want_thesis) {
-        thesis_build_options(&o);
-        if (dag_from_blob(ctx, spec, out, &o, &dag)) return 1;
-        rc = thesis_from_dag(ctx, spec, dag, out);
-        dacvox_dag_destroy(dag);
-    }
+    if (!want[0] && !want[1]) return 0;
+    if (dags_from_blob(ctx, spec, out, want, dag)) return 1;
+    if (dag[0]) rc = svdag_from_dag(ctx, spec, dag[0], out); /* frees dag[0] */
+    if (!rc && dag[1]) rc = thesis_from_dag(ctx, spec, dag[1], out);
+    dacvox_dag_destroy(dag[1]);
     return rc;
 }
 
