@@ -15,7 +15,8 @@ VIEWER_ENV=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
 run() { # out.png azimuth [flags...]
   local out="$1" az="$2"; shift 2
   set +e
-  xvfb-run -a "${VIEWER_ENV[@]}" "$VIEWER" "$WORK/scene.vox" --size 256x192 --frames 4 --camera "orbit:$az" --screenshot "$out" "$@"
+  xvfb-run -a "${VIEWER_ENV[@]}" "$VIEWER" "$WORK/scene.vox" --size 256x192 --frames 4 --camera "orbit:$az" --screenshot "$out" "$@" \
+    >"$out.status"
   local rc=$?
   set -e
   if [ $rc -eq 77 ]; then echo "no OpenGL 4.3 context under xvfb: skipped"; exit 77; fi
@@ -23,6 +24,11 @@ run() { # out.png azimuth [flags...]
 }
 run "$WORK/ours_30.png" 30
 "$REF" compare "$WORK/scene.vox" "$WORK/ours_30.png" 30 0.5
+# The last status line: a positive rate, from the GPU timer or, where the driver's timer does not
+# see the dispatch (llvmpipe), from the frame time.
+mrays=$(sed -n 's/.* \([0-9.]*\) Mrays\/s (\(GPU timer\|frame time\)).*/\1/p' "$WORK/ours_30.png.status")
+cat "$WORK/ours_30.png.status"
+awk -v m="${mrays:-0}" 'BEGIN { exit !(m > 0) }' || { echo "viewer: no positive Mrays/s in its status line" >&2; exit 1; }
 if [ -n "$CLI" ]; then
   "$CLI" render "$WORK/scene.vox" -o "$WORK/cli_30.png" --size 256x192 --orbit 30 --distance 1 --threads 1
   "$REF" diff "$WORK/cli_30.png" "$WORK/ours_30.png" 0.5
