@@ -30,12 +30,7 @@ dacvox_status dv_blob_glsl_defines(const uint32_t *words, char *text, size_t cap
     if (words[DV_BLOB_HDR_HEADER_WORDS] != DV_BLOB_HEADER_WORDS ||
         words[DV_BLOB_HDR_DIR_RECORD_WORDS] != DV_BLOB_DIR_RECORD_WORDS) {
         if (capacity) text[0] = '\0';
-        return dv_error(err, DACVOX_ERROR_UNSUPPORTED, "header", DV_BLOB_HDR_HEADER_WORDS,
-                        "format %u.%u with a %u-word header and %u-word directory records: this library "
-                        "specialises shaders for %u and %u (use the generic shader)",
-                        (unsigned)words[DV_BLOB_HDR_MAJOR], (unsigned)words[DV_BLOB_HDR_MINOR],
-                        (unsigned)words[DV_BLOB_HDR_HEADER_WORDS], (unsigned)words[DV_BLOB_HDR_DIR_RECORD_WORDS],
-                        DV_BLOB_HEADER_WORDS, DV_BLOB_DIR_RECORD_WORDS);
+        return DACVOX_OK;
     }
     for (k = 0; k < inner; k++) {
         uint32_t levels = dv_dac_desc_levels(dv_blob_dac_desc(words, k));
@@ -63,5 +58,11 @@ dacvox_status dacvox_blob_glsl_defines(const uint32_t *words, size_t num_words, 
         return dv_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "text", DACVOX_NO_OFFSET, "NULL or empty output buffer");
     text[0] = '\0';
     if ((st = dacvox_blob_validate(words, num_words, err)) != DACVOX_OK) return st;
-    return dv_blob_glsl_defines(words, text, capacity, err);
+    if ((st = dv_blob_glsl_defines(words, text, capacity, err)) != DACVOX_OK || text[0]) return st;
+    return dv_error(err, DACVOX_ERROR_UNSUPPORTED, "header", DV_BLOB_HDR_HEADER_WORDS,
+                    "format %u.%u with a %u-word header and %u-word directory records: this library "
+                    "specialises shaders for %u and %u (use the generic shader)",
+                    (unsigned)words[DV_BLOB_HDR_MAJOR], (unsigned)words[DV_BLOB_HDR_MINOR],
+                    (unsigned)words[DV_BLOB_HDR_HEADER_WORDS], (unsigned)words[DV_BLOB_HDR_DIR_RECORD_WORDS],
+                    DV_BLOB_HEADER_WORDS, DV_BLOB_DIR_RECORD_WORDS);
 }

@@ -25,7 +25,9 @@ dv_dac_desc dv_blob_dac_desc(const uint32_t *words, uint32_t level);
 uint32_t dv_blob_child(const uint32_t *words, uint32_t level, uint32_t node, uint32_t mask, uint32_t base,
                        uint32_t c);
 
-/* dacvox_blob_glsl_defines for a blob that was validated already (no second pass over it). */
+/* dacvox_blob_glsl_defines for a blob that was validated already (no second pass over it),
+ * except that a later minor's layout, which only the generic shader reads, gives "" and OK:
+ * callers that can fall back to the generic shader need no special case. */
 dacvox_status dv_blob_glsl_defines(const uint32_t *words, char *text, size_t capacity, dacvox_error *err);
 
 /* Value of cell `cell` (x + s*y + s*s*z, s = leaf side) of leaf `leaf`: 0 empty, else the

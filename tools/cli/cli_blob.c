@@ -363,10 +363,8 @@ int cli_blob_info(cli_ctx *ctx, int argc, char **argv)
     if (!path) return cli_fail(ctx, "info: missing input file");
     if (read_blob(ctx, path, &w, &n)) return 1;
     s = dacvox_blob_get_stats(w, n, &st, &e);
-    if (s == DACVOX_OK) {
-        s = dv_blob_glsl_defines(w, defines, sizeof defines, &e); /* validated just now */
-        if (s == DACVOX_ERROR_UNSUPPORTED) s = DACVOX_OK;        /* no specialisation: defines "" */
-    }
+    /* validated just now; "" for a later minor's layout (no specialisation) */
+    if (s == DACVOX_OK) s = dv_blob_glsl_defines(w, defines, sizeof defines, &e);
     if (s == DACVOX_OK) {
         if (json) print_json(ctx->out, path, &st, defines);
         else print_text(ctx->out, path, &st, defines);

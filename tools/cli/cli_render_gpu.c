@@ -234,11 +234,10 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
         return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no SVDAG32 baseline was built");
     if (which == CLI_THESIS && !s->have_thesis)
         return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no thesis DAC baseline was built");
-    if ((which == CLI_OURS || which == CLI_VARIANT) && !g->generic[which]) {
-        st = dv_blob_glsl_defines(s->words, spec, sizeof spec, err); /* validated at the scene's load */
-        /* a later format minor's layout: the generic shader (spec "") */
-        if (st == DACVOX_ERROR_UNSUPPORTED) st = DACVOX_OK;
-    } else if (which != CLI_OURS && which != CLI_VARIANT && !g->generic[CLI_OURS])
+    if ((which == CLI_OURS || which == CLI_VARIANT) && !g->generic[which])
+        /* validated at the scene's load; "" (the generic shader) for a later minor's layout */
+        st = dv_blob_glsl_defines(s->words, spec, sizeof spec, err);
+    else if (which != CLI_OURS && which != CLI_VARIANT && !g->generic[CLI_OURS])
         /* a baseline's stack gets its scene's depth whenever our blob's does: like for like */
         snprintf(spec, sizeof spec, "#define DACVOX_INNER_LEVELS %u\n",
                  (unsigned)(which == CLI_SVDAG32 ? s->svdag32.words[DV_SVDAG32_LEAF_DEPTH]

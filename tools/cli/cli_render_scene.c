@@ -5,6 +5,7 @@
 
 #include "blob_layout.h"
 #include "traverse.h"
+#include "util.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -149,12 +150,13 @@ static int load_gen(cli_ctx *ctx, const char *spec, const cli_scene_request *req
     return svdag_from_dag(ctx, spec, dag, out);
 }
 
-/* dacvox_brick_fn over a validated blob (user): its cells, cube by cube. */
-static dacvox_status blob_brick(void *user, int32_t x0, int32_t y0, int32_t z0, uint32_t side, uint8_t *cells,
-                                dacvox_brick_kind *kind, uint8_t *fill)
+/* One brick of a validated blob: its cells, and whether it is empty, one colour (FULL) or
+ * neither (DENSE). */
+static dacvox_status blob_brick(const uint32_t *words, int32_t x0, int32_t y0, int32_t z0, uint32_t side,
+                                uint8_t *cells, dacvox_brick_kind *kind, uint8_t *fill, dacvox_error *err)
 {
     uint64_t n = 0, all = (uint64_t)side * side * side, i;
-    dacvox_status st = dacvox_blob_decode_cube((const uint32_t *)user, x0, y0, z0, side, cells, &n, NULL);
+    dacvox_status st = dacvox_blob_decode_cube(words, x0, y0, z0, side, cells, &n, err);
     *fill = 0;
     *kind = n ? DACVOX_BRICK_DENSE : DACVOX_BRICK_EMPTY;
     if (n == all) { /* one colour throughout: FULL costs the builder O(1), a dense brick its cells */
@@ -173,6 +175,32 @@ static dacvox_status blob_brick(void *user, int32_t x0, int32_t y0, int32_t z0, 
  * scene is 2^18 bricks. */
 #define CLI_BASELINE_MAX_BRICKS ((uint64_t)1 << 20)
 
+/* Every brick of the blob's box, in z, y, x order of their corners (as dacvox_dag_build_bricks
+ * visits them), decoded once into cells and added to each builder b[k] there is. */
+static dacvox_status feed_bricks(const cli_scene *s, dacvox_dag_builder *const b[2], uint8_t *cells,
+                                 dacvox_error *e)
+{
+    dacvox_status st = DACVOX_OK;
+    int64_t x, y, z;
+    int k;
+    for (z = s->bbox_min[2]; z <= s->bbox_max[2]; z += CLI_BRICK_SIDE)
+        for (y = s->bbox_min[1]; y <= s->bbox_max[1]; y += CLI_BRICK_SIDE)
+            for (x = s->bbox_min[0]; x <= s->bbox_max[0]; x += CLI_BRICK_SIDE) {
+                const int32_t x0 = (int32_t)x, y0 = (int32_t)y, z0 = (int32_t)z;
+                dacvox_brick_kind kind;
+                uint8_t fill;
+                if ((st = blob_brick(s->words, x0, y0, z0, CLI_BRICK_SIDE, cells, &kind, &fill, e)) != DACVOX_OK)
+                    return st;
+                for (k = 0; k < 2 && kind != DACVOX_BRICK_EMPTY; k++) {
+                    if (!b[k]) continue;
+                    st = kind == DACVOX_BRICK_FULL ? dacvox_dag_builder_add_uniform(b[k], x0, y0, z0, fill, e)
+                                                   : dacvox_dag_builder_add_dense(b[k], x0, y0, z0, cells, e);
+                    if (st != DACVOX_OK) return st;
+                }
+            }
+    return st;
+}
+
 /* The blob's cells rebuilt as the baselines' DAGs, dag[0] SVDAG32's (geometry, 4^3 leaves) when
  * want[0], dag[1] the thesis DAC's (colour, 2^3 leaves) when want[1]: brick by brick over its
  * box, each brick decoded once for both, so in the memory of one brick whatever the blob's size.
@@ -183,10 +211,8 @@ static int dags_from_blob(cli_ctx *ctx, const char *spec, const cli_scene *s, co
     dacvox_build_options o[2];
     dacvox_error e;
     dacvox_status st = DACVOX_OK;
-    const char *why = NULL; /* a failure of this function's own, else e says it */
     uint8_t *cells = NULL;
     uint64_t bricks = 1;
-    int64_t x, y, z;
     int a, k;
     dag[0] = dag[1] = NULL;
     baseline_build_options(&o[0]);
@@ -203,27 +229,10 @@ static int dags_from_blob(cli_ctx *ctx, const char *spec, const cli_scene *s, co
             if (want[k]) st = dacvox_dag_build_voxels(NULL, 0, &o[k], &dag[k], &e);
     } else {
         cells = (uint8_t *)malloc((size_t)CLI_BRICK_SIDE * CLI_BRICK_SIDE * CLI_BRICK_SIDE);
-        if (!cells) {
-            st = DACVOX_ERROR_OUT_OF_MEMORY;
-            why = "out of memory for a brick";
-        }
+        if (!cells) st = dv_error(&e, DACVOX_ERROR_OUT_OF_MEMORY, "baseline", DACVOX_NO_OFFSET, "out of memory");
         for (k = 0; k < 2 && st == DACVOX_OK; k++)
             if (want[k]) st = dacvox_dag_builder_create(s->bbox_min, s->bbox_max, CLI_BRICK_SIDE, &o[k], &b[k], &e);
-        /* the bricks' corners in z, y, x order, as dacvox_dag_build_bricks visits them */
-        for (z = s->bbox_min[2]; z <= s->bbox_max[2] && st == DACVOX_OK; z += CLI_BRICK_SIDE)
-            for (y = s->bbox_min[1]; y <= s->bbox_max[1] && st == DACVOX_OK; y += CLI_BRICK_SIDE)
-                for (x = s->bbox_min[0]; x <= s->bbox_max[0] && st == DACVOX_OK; x += CLI_BRICK_SIDE) {
-                    dacvox_brick_kind kind;
-                    uint8_t fill;
-                    st = blob_brick(s->words, (int32_t)x, (int32_t)y, (int32_t)z, CLI_BRICK_SIDE, cells, &kind, &fill);
-                    if (st != DACVOX_OK) why = "cannot decode the blob's cells for its baselines";
-                    for (k = 0; k < 2 && st == DACVOX_OK; k++) {
-                        if (!b[k] || kind == DACVOX_BRICK_EMPTY) continue;
-                        st = kind == DACVOX_BRICK_FULL
-                                 ? dacvox_dag_builder_add_uniform(b[k], (int32_t)x, (int32_t)y, (int32_t)z, fill, &e)
-                                 : dacvox_dag_builder_add_dense(b[k], (int32_t)x, (int32_t)y, (int32_t)z, cells, &e);
-                    }
-                }
+        if (st == DACVOX_OK) st = feed_bricks(s, b, cells, &e);
         for (k = 0; k < 2 && st == DACVOX_OK; k++)
             if (b[k]) st = dacvox_dag_builder_finish(b[k], &dag[k], &e);
         for (k = 0; k < 2; k++) dacvox_dag_builder_destroy(b[k]);
@@ -234,7 +243,7 @@ static int dags_from_blob(cli_ctx *ctx, const char *spec, const cli_scene *s, co
         dacvox_dag_destroy(dag[k]);
         dag[k] = NULL;
     }
-    return why ? cli_fail(ctx, "%s: %s (%s)", spec, why, dacvox_status_string(st)) : cli_fail_status(ctx, spec, st, &e);
+    return cli_fail_status(ctx, spec, st, &e);
 }
 
 static int load_blob(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out)
