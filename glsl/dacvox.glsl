@@ -19,6 +19,12 @@
  *   DACVOX_SHARED_LEVELS  keep the per-level descriptors (16 words per inner level) in shared
  *                         memory; every invocation of the work group must then call
  *                         dacvox_load_levels() (it contains a barrier) before tracing.
+ *   DACVOX_SHARED_STACK   keep the per-ray stack in shared memory, one column per invocation
+ *                         (4 x DACVOX_INNER_LEVELS x 3 bytes per invocation, 20 levels when not
+ *                         specialised); the work group's size must be declared before this file.
+ *                         Compute shaders only. On NVIDIA H200 our blob traced 1.1x-1.6x faster
+ *                         with it, llvmpipe 1.2x slower (docs/PERFORMANCE.md). 0 or undefined: a
+ *                         local array per invocation.
  *   DACVOX_SVDAG32        trace a Kampe SVDAG32 buffer (libdacvox's baseline, baseline.h) with the
  *                         same skeleton instead of a .dacvox blob (benchmarks).
  *   DACVOX_BOUNDS_CHECK   checked mode, for blobs that were not validated: every read of
@@ -182,6 +188,30 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #endif
 /* Words per inner level in the level descriptor table (DVT_LEVEL). */
 #define DVT_LEVEL_WORDS 16u
+
+/* Where the per-ray stack lives: a local array per invocation, or (DACVOX_SHARED_STACK) a column
+ * of a shared array, entry i of invocation j at word i x (invocations) + j, so the invocations of
+ * a warp touch consecutive words. NVIDIA's compiler keeps the local arrays in registers or in
+ * local memory as it sees fit, and which it picks moved our blob's speed by up to 1.6x on an
+ * H200 (docs/PERFORMANCE.md); shared memory takes that choice away. */
+#if defined(DACVOX_SHARED_STACK) && DACVOX_SHARED_STACK != 0 && !defined(DACVOX_C)
+#define DVT_SHARED_STACK
+#define DVT_GROUP_THREADS (gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z)
+#if defined(DACVOX_SVDAG32) || defined(DVT_NO_UNIQUE)
+#define DVT_STACK_WORDS 2u /* two words per node */
+#else
+#define DVT_STACK_WORDS 3u
+#endif
+shared uint dvt_stack[DVT_STACK_WORDS * DVT_MAX_INNER * DVT_GROUP_THREADS];
+#define DVT_STACK_AT(w, i) dvt_stack[((w) * DVT_MAX_INNER + (i)) * DVT_GROUP_THREADS + gl_LocalInvocationIndex]
+#define DVT_STACK_MASK(i) DVT_STACK_AT(0u, i)
+#define DVT_STACK_A(i) DVT_STACK_AT(1u, i)
+#define DVT_STACK_B(i) DVT_STACK_AT(2u, i)
+#else
+#define DVT_STACK_MASK(i) stack_mask[i]
+#define DVT_STACK_A(i) stack_a[i]
+#define DVT_STACK_B(i) stack_b[i]
+#endif
 
 /* ============================ layout constants (copies) ============================ */
 /* The few constants of libdacvox/blob_layout.h and baseline.h the traversal needs, so that
@@ -1148,10 +1178,10 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_node n;
     dvt_level lv;
     dvt_leaf f;
+#ifndef DVT_SHARED_STACK
     dvt_uint stack_mask[DVT_MAX_INNER];
     dvt_uint stack_a[DVT_MAX_INNER];
-#ifndef DACVOX_SVDAG32
-#ifndef DVT_NO_UNIQUE
+#if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
     dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
 #endif
 #endif
@@ -1200,11 +1230,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     lm = (1u << s.leaf_log2) - 1u;
     lv = dvt_level_get(DVT_BUF_ARG 0u);
     n = dvt_root(DVT_BUF_ARG lv, s);
-    stack_mask[0] = n.mask;
-    stack_a[0] = n.a;
+    DVT_STACK_MASK(0) = n.mask;
+    DVT_STACK_A(0) = n.a;
 #ifndef DACVOX_SVDAG32
 #ifndef DVT_NO_UNIQUE
-    stack_b[0] = n.b;
+    DVT_STACK_B(0) = n.b;
 #endif
 #endif
     f.lo = 0u;
@@ -1231,7 +1261,7 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 #ifdef DVT_NODE_IN_REGISTERS
             occupied = (n.mask >> co) & 1u;
 #else
-            occupied = (stack_mask[dp] >> co) & 1u;
+            occupied = (DVT_STACK_MASK(dp) >> co) & 1u;
 #endif
         } else {
             /* inside a leaf: the child's unmirrored cell (or 2^3 block) in the leaf */
@@ -1264,12 +1294,12 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
             if (h >= s.leaf_log2) {
                 dvt_uint v;
 #ifndef DVT_NODE_IN_REGISTERS
-                n.mask = stack_mask[dp];
-                n.a = stack_a[dp];
+                n.mask = DVT_STACK_MASK(dp);
+                n.a = DVT_STACK_A(dp);
 #ifdef DVT_NO_UNIQUE
                 n.b = 0u;
 #else
-                n.b = stack_b[dp];
+                n.b = DVT_STACK_B(dp);
 #endif
 #endif
                 /* read again at every descent, not kept from the last: a descriptor carried
@@ -1280,10 +1310,10 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 if (h > s.leaf_log2) { /* the child is an inner node too */
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
                     n = dvt_fetch_node(DVT_BUF_ARG lv, v);
-                    stack_mask[dp + 1u] = n.mask;
-                    stack_a[dp + 1u] = n.a;
+                    DVT_STACK_MASK(dp + 1u) = n.mask;
+                    DVT_STACK_A(dp + 1u) = n.a;
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
-                    stack_b[dp + 1u] = n.b;
+                    DVT_STACK_B(dp + 1u) = n.b;
 #endif
                 } else {
                     f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
@@ -1318,10 +1348,10 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
 #ifdef DVT_NODE_IN_REGISTERS
                 dp = s.levels - 1u - h; /* the node there comes back from the stack */
                 if (h >= s.leaf_log2) {
-                    n.mask = stack_mask[dp];
-                    n.a = stack_a[dp];
+                    n.mask = DVT_STACK_MASK(dp);
+                    n.a = DVT_STACK_A(dp);
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
-                    n.b = stack_b[dp];
+                    n.b = DVT_STACK_B(dp);
 #endif
                 }
 #endif
