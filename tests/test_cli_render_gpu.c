@@ -129,18 +129,19 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
 }
 
 /* Our blob's shader is compiled for each blob's specialisation at its upload, again when the
- * next blob needs another (a deeper DAC, another leaf kind), and never with generic: every
- * blob renders what the CPU renders, and cli_gpu_specialization names what the shader was
- * compiled for. */
+ * next blob needs another (a deeper DAC, another leaf kind, more levels), and never with
+ * generic: every blob renders what the CPU renders, and cli_gpu_specialization names what the
+ * shader was compiled for, with the shared-memory stack up to 7 inner levels (the fourth scene
+ * has 8). */
 static void check_specialization(void)
 {
-    static const char *const specs[3] = {"gen:menger:3", "gen:sphere:64", "gen:menger:3"};
-    cli_scene s[3];
+    static const char *const specs[4] = {"gen:menger:3", "gen:sphere:64", "gen:menger:3", "gen:shell:300"};
+    cli_scene s[4];
     cli_scene_request req;
     cli_ctx ctx = quiet();
-    char want[3][DACVOX_GLSL_DEFINES_SIZE];
+    char want[4][DACVOX_GLSL_DEFINES_SIZE + 32];
     int k, generic, round;
-    for (k = 0; k < 3; k++) {
+    for (k = 0; k < 4; k++) {
         memset(&req, 0, sizeof req);
         req.geometry_only = k == 2;
         if (cli_scene_load(&ctx, specs[k], &req, &s[k])) {
@@ -149,9 +150,12 @@ static void check_specialization(void)
             return;
         }
         CHECK_STATUS(dacvox_blob_glsl_defines(s[k].words, s[k].num_words, want[k], sizeof want[k], NULL), DACVOX_OK);
+        CHECK((s[k].words[DV_BLOB_HDR_INNER_LEVELS] <= 7) == (k < 3));
+        if (k < 3) strcat(want[k], "#define DACVOX_SHARED_STACK 1\n");
     }
-    /* three different specialisations, else the recompiles are not exercised */
-    CHECK(strcmp(want[0], want[1]) != 0 && strcmp(want[1], want[2]) != 0 && strcmp(want[0], want[2]) != 0);
+    /* four different specialisations, else the recompiles are not exercised */
+    for (k = 0; k < 4; k++)
+        for (round = k + 1; round < 4; round++) CHECK(strcmp(want[k], want[round]) != 0);
     for (generic = 0; generic < 2; generic++) {
         cli_gpu *gpu = NULL;
         dacvox_error e;
@@ -159,8 +163,8 @@ static void check_specialization(void)
             CHECK_MSG(0, "cli_gpu_open: %s", e.message);
             break;
         }
-        for (round = 0; round < 4; round++) {
-            k = round % 3;
+        for (round = 0; round < 5; round++) {
+            k = round % 4;
             compare(gpu, &s[k], CLI_OURS, 30.0 + 90.0 * round, round & 1);
             CHECK_MSG(!strcmp(cli_gpu_specialization(gpu, CLI_OURS), generic ? "" : want[k]),
                       "%s%s: shader for '%s'", specs[k], k == 2 ? " (geometry)" : "",
@@ -168,7 +172,7 @@ static void check_specialization(void)
         }
         cli_gpu_close(gpu);
     }
-    printf("our blob's shader specialised per blob (three in turn) and generic: the CPU's images\n");
+    printf("our blob's shader specialised per blob (four in turn) and generic: the CPU's images\n");
     {
         /* a later format minor's layout of the first: no specialisation, so the generic shader,
          * and the CPU's image of the original (its traversal keeps the original words) */
@@ -190,7 +194,7 @@ static void check_specialization(void)
         }
         free(later);
     }
-    for (k = 0; k < 3; k++) cli_scene_free(&s[k]);
+    for (k = 0; k < 4; k++) cli_scene_free(&s[k]);
 }
 
 /* Each structure keeps its own buffers: two different scenes uploaded as two structures of one

@@ -138,8 +138,12 @@ renderer::~renderer()
 
 void renderer::upload(const loaded_scene &s)
 {
-    // Our program leaves out what this blob does not use (glsl/README.md, "Specialising").
+    // Our program leaves out what this blob does not use (glsl/README.md, "Specialising"), and
+    // keeps the per-ray stack in shared memory for scenes of up to 7 inner levels, as dacvox
+    // render --gpu does: faster there on NVIDIA cards, slower on deeper ones (docs/PERFORMANCE.md).
     std::string spec = s.blob->glsl_defines();
+    std::size_t inner = spec.find("DACVOX_INNER_LEVELS ");
+    if (inner != std::string::npos && std::stoul(spec.substr(inner + 20)) <= 7) spec += "#define DACVOX_SHARED_STACK 1\n";
     if (spec != spec_) {
         GLuint p = trace_program(spec.c_str());
         glDeleteProgram(trace_[0]);

@@ -87,13 +87,16 @@ typedef struct cli_gpu cli_gpu;
 
 /* defines (may be NULL): cli_gpu_add_define's lines, put before the include in our blob's
  * shader only (the baselines' shaders are compiled as always). Our blob's shader is compiled
- * for each blob's specialisation (dacvox_blob_glsl_defines) at its upload, unless generic. */
+ * for each blob's specialisation (dacvox_blob_glsl_defines) at its upload, unless generic, with
+ * the per-ray stack in shared memory for blobs of up to 7 inner levels (unless defines name
+ * DACVOX_SHARED_STACK). */
 dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, int generic, dacvox_error *err);
 /* The switches (cli_gpu_add_define's lines) of the CLI_VARIANT shader, and whether it is left
  * unspecialised (generic); before its upload. */
 dacvox_status cli_gpu_set_variant(cli_gpu *gpu, const char *defines, int generic, dacvox_error *err);
-/* The specialisation lines our blob's (or the variant's) shader was last compiled with ("" when
- * generic or not yet uploaded). */
+/* The specialisation lines our blob's (or the variant's) shader was last compiled with, the
+ * shared-memory stack's included (CLI_SHARED_STACK_MAX_INNER in cli_render_gpu.c); "" when
+ * generic or not yet uploaded. */
 const char *cli_gpu_specialization(const cli_gpu *gpu, cli_structure which);
 /* The GL renderer and version strings, for reports. */
 const char *cli_gpu_renderer(const cli_gpu *gpu);

@@ -55,6 +55,16 @@ int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec)
 #include "dacvox_gpu.h"
 
 #define CLI_GPU_GROUP 8u
+/* Our blob's specialised shaders keep the per-ray stack in shared memory (DACVOX_SHARED_STACK)
+ * for blobs of at most this many inner levels, unless the caller's switches name it. NVIDIA H100,
+ * side by side: 1.02x-1.16x faster up to 7 levels (the thesis models, generated scenes up to
+ * 256^3), mostly slower from 8 on (0.72x-0.95x on colour scenes of 512^3 and more, whose caches
+ * the shared array takes from). The generic shader's stack is 20 levels deep, too much for
+ * shared memory. llvmpipe runs 1.2x slower with it, which the GPU path there accepts for one rule
+ * that its tests exercise (docs/PERFORMANCE.md). */
+#define CLI_SHARED_STACK_MAX_INNER 7u
+/* the blob's specialisation lines and the stack's */
+#define CLI_GPU_SPEC_SIZE (DACVOX_GLSL_DEFINES_SIZE + 32)
 
 /* Pixels come back as r | g << 8 | b << 16 | flags << 24. */
 #define CLI_GPU_FLAG_HIT 1u
@@ -132,7 +142,7 @@ struct cli_gpu {
     dacvox_gpu_program *program[CLI_STRUCTURES]; /* per cli_structure, compiled on first use */
     /* our blob's and the variant's: the specialisation their program has (dacvox_blob_glsl_defines),
      * compiled again when a blob needs another; generic[]: never specialised */
-    char spec[CLI_STRUCTURES][DACVOX_GLSL_DEFINES_SIZE];
+    char spec[CLI_STRUCTURES][CLI_GPU_SPEC_SIZE];
     int generic[CLI_STRUCTURES];
     /* per cli_structure: its words and palette, kept while others are uploaded (bench alternates) */
     dacvox_gpu_buffer *scene[CLI_STRUCTURES], *palette[CLI_STRUCTURES];
@@ -228,7 +238,7 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
     uint32_t pal[256];
     const uint32_t *words;
     size_t n, i;
-    char spec[DACVOX_GLSL_DEFINES_SIZE] = "";
+    char spec[CLI_GPU_SPEC_SIZE] = "";
     dacvox_status st = DACVOX_OK;
     if (which == CLI_SVDAG32 && !s->have_svdag32)
         return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no SVDAG32 baseline was built");
@@ -242,6 +252,10 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
         snprintf(spec, sizeof spec, "#define DACVOX_INNER_LEVELS %u\n",
                  (unsigned)(which == CLI_SVDAG32 ? s->svdag32.words[DV_SVDAG32_LEAF_DEPTH]
                                                  : s->thesis.words[DV_THESIS_TRACE_LEVELS] - 1u));
+    if (st == DACVOX_OK && spec[0] && (which == CLI_OURS || which == CLI_VARIANT) &&
+        s->words[DV_BLOB_HDR_INNER_LEVELS] <= CLI_SHARED_STACK_MAX_INNER &&
+        !strstr(which == CLI_OURS ? g->defines : g->variant, "#define DACVOX_SHARED_STACK "))
+        strcat(spec, "#define DACVOX_SHARED_STACK 1\n");
     if (st == DACVOX_OK) st = program_for(g, which, spec, err);
     if (st != DACVOX_OK) return st;
     if (which == CLI_SVDAG32) {
