@@ -57,8 +57,8 @@ uint64_t dacvox_gpu_max_buffer_bytes(const dacvox_gpu *gpu);
 const char *dacvox_gpu_glsl_source(void);
 
 /* Compiles the concatenation of count source strings as one compute shader and links it. On a
- * compile or link failure: INVALID_ARGUMENT, the driver's first log line in err, and the whole
- * log in log[0..log_size) when log is not NULL. */
+ * compile or link failure: INVALID_ARGUMENT, the driver log's first line that names an error
+ * (else its first line) in err, and the whole log in log[0..log_size) when log is not NULL. */
 dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sources, size_t count,
                                         dacvox_gpu_program **program, char *log, size_t log_size,
                                         dacvox_error *err);
