@@ -22,9 +22,10 @@
  *   DACVOX_SHARED_STACK   keep the per-ray stack in shared memory, one column per invocation
  *                         (4 x DACVOX_INNER_LEVELS x 3 bytes per invocation, 20 levels when not
  *                         specialised); the work group's size must be declared before this file.
- *                         Compute shaders only. On NVIDIA H200 our blob traced 1.1x-1.6x faster
- *                         with it, llvmpipe 1.2x slower (docs/PERFORMANCE.md). 0 or undefined: a
- *                         local array per invocation.
+ *                         Compute shaders only. NVIDIA H100/H200: 1.04x-1.16x faster on the
+ *                         thesis models (1.4x without unique children), 0.72x-0.95x on colour
+ *                         scenes of 8 or more inner levels; llvmpipe 1.2x slower
+ *                         (docs/PERFORMANCE.md). 0 or undefined: a local array per invocation.
  *   DACVOX_SVDAG32        trace a Kampe SVDAG32 buffer (libdacvox's baseline, baseline.h) with the
  *                         same skeleton instead of a .dacvox blob (benchmarks).
  *   DACVOX_BOUNDS_CHECK   checked mode, for blobs that were not validated: every read of
