@@ -4,8 +4,9 @@
  * switch lines it builds, our blob's shader with checked mode and shared levels (same images),
  * a step cap of 1 (every ray misses: the switches reach the shader) and a switch that breaks
  * the compile (an error, not a crash). Then the structures' buffers kept side by side
- * (cli_gpu_select), our blob's shader specialised per blob and generic, and bench --gpu taking
- * turns between them, with --define and --variant.
+ * (cli_gpu_select), our blob's shader specialised per blob (with the shared-memory stack up to
+ * 7 inner levels, unless the caller's DACVOX_SHARED_STACK 0 says otherwise) and generic, and
+ * bench --gpu taking turns between them, with --define and --variant.
  * Skips (77) when no GL 4.3 context can be made (or the CLI was built without tools/gpu), after
  * the define checks. */
 #include "harness.h"
@@ -173,6 +174,22 @@ static void check_specialization(void)
         cli_gpu_close(gpu);
     }
     printf("our blob's shader specialised per blob (four in turn) and generic: the CPU's images\n");
+    {
+        /* the caller's switches decide: DACVOX_SHARED_STACK 0 keeps the local stack */
+        cli_gpu *gpu = NULL;
+        dacvox_error e;
+        char local[sizeof want[0]];
+        strcpy(local, want[0]);
+        local[strlen(local) - strlen("#define DACVOX_SHARED_STACK 1\n")] = '\0';
+        if (cli_gpu_open(&gpu, "#define DACVOX_SHARED_STACK 0\n", 0, &e) == DACVOX_OK) {
+            compare(gpu, &s[0], CLI_OURS, 50.0, 0);
+            CHECK_MSG(!strcmp(cli_gpu_specialization(gpu, CLI_OURS), local), "SHARED_STACK 0: shader for '%s'",
+                      cli_gpu_specialization(gpu, CLI_OURS));
+            cli_gpu_close(gpu);
+        } else {
+            CHECK_MSG(0, "cli_gpu_open: %s", e.message);
+        }
+    }
     {
         /* a later format minor's layout of the first: no specialisation, so the generic shader,
          * and the CPU's image of the original (its traversal keeps the original words) */
