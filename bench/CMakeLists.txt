@@ -6,3 +6,10 @@ foreach(src ${DACVOX_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE dacvox_internal)
   target_compile_definitions(${name} PRIVATE DACVOX_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
 endforeach()
+
+# The input files of bench/cuda_trace.sh, whose CUDA side builds where nvcc is (the device tool).
+if(TARGET dacvox_cli)
+  add_executable(cuda_trace_prep cuda_trace_prep.c)
+  target_link_libraries(cuda_trace_prep PRIVATE dacvox_cli)
+  target_compile_options(cuda_trace_prep PRIVATE ${DACVOX_WARNINGS})
+endif()
