@@ -10,8 +10,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 b=$dir/build
 mkdir -p "$b"
 arch=${ARCH:-sm_90}
-nvcc -O3 -arch=$arch -lineinfo -c $(cat "$dir/ours.defines") -DCT_NAME=ours "$here/cuda_trace_kernel.cu" -o "$b/ours.o"
-nvcc -O3 -arch=$arch -lineinfo -c -DDACVOX_SVDAG32 $(cat "$dir/svdag32.defines") -DCT_NAME=svdag32 \
+# NVFLAGS: more nvcc options for the kernels (e.g. --fmad=false: no contraction into FMAs, as GLSL precise)
+nvcc -O3 -arch=$arch -lineinfo $NVFLAGS -c $(cat "$dir/ours.defines") -DCT_NAME=ours "$here/cuda_trace_kernel.cu" -o "$b/ours.o"
+nvcc -O3 -arch=$arch -lineinfo $NVFLAGS -c -DDACVOX_SVDAG32 $(cat "$dir/svdag32.defines") -DCT_NAME=svdag32 \
   "$here/cuda_trace_kernel.cu" -o "$b/svdag32.o"
 nvcc -O3 -arch=$arch "$here/cuda_trace.cu" "$b/ours.o" "$b/svdag32.o" -o "$b/cuda_trace"
 cuobjdump -res-usage "$b/cuda_trace" | grep -A1 "Function ct_trace" | sed 's/^ *//'
