@@ -58,7 +58,10 @@ const char *dacvox_gpu_glsl_source(void);
 
 /* Compiles the concatenation of count source strings as one compute shader and links it. On a
  * compile or link failure: INVALID_ARGUMENT, the driver log's first line that names an error
- * (else its first line) in err, and the whole log in log[0..log_size) when log is not NULL. */
+ * (else its first line) in err, and the whole log in log[0..log_size) when log is not NULL.
+ * With the environment variable DACVOX_GPU_DUMP_DIR set, each linked program is also written
+ * there as program-N.glsl (the sources) and program-N.bin (the driver's program binary; NVIDIA's
+ * holds the NV_gpu_program5 assembly), N counting from 1 per context. */
 dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sources, size_t count,
                                         dacvox_gpu_program **program, char *log, size_t log_size,
                                         dacvox_error *err);

@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "gpu_internal.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -61,6 +62,51 @@ static dacvox_status build_failure(dacvox_gpu *gpu, GLuint id, int is_program, c
     return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "%s failed: %s", what, line[0] ? line : "(no log)");
 }
 
+/* DIR/program-N.SUFFIX for the N-th program this context dumps; NULL when it cannot be opened. */
+static FILE *dump_file(const char *dir, unsigned n, const char *suffix)
+{
+    char path[4096];
+    if ((size_t)snprintf(path, sizeof path, "%s/program-%u.%s", dir, n, suffix) >= sizeof path) return NULL;
+    return fopen(path, "wb");
+}
+
+/* With DACVOX_GPU_DUMP_DIR set (a developer's switch, like DACVOX_GPU_PLATFORM), every program a
+ * context links is written to that folder as program-N.glsl (its sources, concatenated) and
+ * program-N.bin (glGetProgramBinary's answer: NVIDIA's holds the NV_gpu_program5 assembly), N
+ * counting from 1 per context: what a driver made of a shader, to read beside another build's
+ * (docs/PERFORMANCE.md). Files that cannot be written are skipped; the program is made anyway. */
+static void dump_program(dacvox_gpu *gpu, GLuint prog, const char *const *sources, size_t count)
+{
+    const char *dir = getenv("DACVOX_GPU_DUMP_DIR");
+    dv_gl *gl = &gpu->gl;
+    GLint len = 0;
+    FILE *f;
+    size_t i;
+    if (!dir || !dir[0]) return;
+    gpu->programs_dumped++;
+    f = dump_file(dir, gpu->programs_dumped, "glsl");
+    if (f) {
+        for (i = 0; i < count; i++) fputs(sources[i], f);
+        fclose(f);
+    }
+    gl->GetProgramiv(prog, GL_PROGRAM_BINARY_LENGTH, &len);
+    if (len > 0) {
+        void *bin = malloc((size_t)len);
+        GLsizei got = 0;
+        GLenum format = 0;
+        if (bin) {
+            gl->GetProgramBinary(prog, len, &got, &format, bin);
+            f = got > 0 ? dump_file(dir, gpu->programs_dumped, "bin") : NULL;
+            if (f) {
+                fwrite(bin, 1, (size_t)got, f);
+                fclose(f);
+            }
+            free(bin);
+        }
+    }
+    (void)gl->GetError(); /* a driver without binaries: nothing to keep */
+}
+
 dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sources, size_t count,
                                         dacvox_gpu_program **program, char *log, size_t log_size,
                                         dacvox_error *err)
@@ -87,6 +133,7 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     }
     prog = gl->CreateProgram();
     gl->AttachShader(prog, shader);
+    if (getenv("DACVOX_GPU_DUMP_DIR")) gl->ProgramParameteri(prog, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
     gl->LinkProgram(prog);
     gl->DeleteShader(shader); /* stays alive while attached */
     gl->GetProgramiv(prog, GL_LINK_STATUS, &ok);
@@ -103,6 +150,7 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     p->gpu = gpu;
     p->id = prog;
     *program = p;
+    dump_program(gpu, prog, sources, count);
     return dv_gpu_check(gpu, "program", err);
 }
 

@@ -87,6 +87,8 @@ static int load_gl(dv_gl *gl, dv_gpu_proc (*get)(const char *), char *why, size_
     LOAD(PFNGLBEGINQUERYPROC, BeginQuery);
     LOAD(PFNGLENDQUERYPROC, EndQuery);
     LOAD(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v);
+    LOAD(PFNGLPROGRAMPARAMETERIPROC, ProgramParameteri);
+    LOAD(PFNGLGETPROGRAMBINARYPROC, GetProgramBinary);
 #undef LOAD
     return 1;
 }

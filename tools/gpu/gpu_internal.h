@@ -48,6 +48,8 @@ typedef struct dv_gl {
     PFNGLBEGINQUERYPROC BeginQuery;
     PFNGLENDQUERYPROC EndQuery;
     PFNGLGETQUERYOBJECTUI64VPROC GetQueryObjectui64v;
+    PFNGLPROGRAMPARAMETERIPROC ProgramParameteri;
+    PFNGLGETPROGRAMBINARYPROC GetProgramBinary;
 } dv_gl;
 
 struct dacvox_gpu {
@@ -57,6 +59,7 @@ struct dacvox_gpu {
     uint64_t max_buffer_bytes;
     uint32_t max_groups[3];
     int software_timer; /* a software renderer, whose timer queries do not time compute work */
+    unsigned programs_dumped; /* DACVOX_GPU_DUMP_DIR: programs written so far */
 };
 
 struct dacvox_gpu_program {
