@@ -5,6 +5,7 @@
  *   -DCT_NAME=svdag32 -DDACVOX_SVDAG32 + its depth
  * The bridge is libdacvox/traverse_shared.h's, for the device: the same source, the same
  * steps and reads; the level descriptors come from the level table the C copy reads. */
+#include <math.h>
 #include <stdint.h>
 
 typedef struct dvt_vec3 {
@@ -67,6 +68,7 @@ extern "C" __global__ void __launch_bounds__(64) CT_CAT(ct_trace_, CT_NAME)(cons
     out[y * width + x] = h.hit != 0u ? 256u + h.color : 0u;
 }
 
+#ifdef __CUDACC__ /* tests/cuda_trace_syntax.sh checks the rest as C++, without nvcc */
 extern "C" void CT_CAT(ct_launch_, CT_NAME)(const uint32_t *words, const uint32_t *level, const float frame[12],
                                             uint32_t width, uint32_t height, uint32_t *out)
 {
@@ -75,3 +77,4 @@ extern "C" void CT_CAT(ct_launch_, CT_NAME)(const uint32_t *words, const uint32_
     for (int i = 0; i < 12; i++) f.v[i] = frame[i];
     CT_CAT(ct_trace_, CT_NAME)<<<grid, block>>>(words, level, f, width, height, out);
 }
+#endif

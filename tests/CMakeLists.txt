@@ -51,6 +51,13 @@ if(DACVOX_GLSLANG AND DACVOX_PYTHON3 AND CMAKE_HOST_UNIX)
   set_tests_properties(test_radv_registers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
+# bench/cuda_trace_kernel.cu (the traversal's C copy as a CUDA kernel, built on the card
+# machine) still compiles as C++ with CUDA's built-ins stubbed.
+find_program(DACVOX_CXX NAMES c++ g++ clang++)
+if(DACVOX_CXX AND CMAKE_HOST_UNIX)
+  add_test(NAME test_cuda_trace_syntax COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cuda_trace_syntax.sh ${DACVOX_CXX})
+endif()
+
 # Optional peer: sdsl-lite's dac_vector, compared against our DAC in a C++ test.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdsl" )
   add_subdirectory(sdsl)
