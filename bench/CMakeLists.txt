@@ -12,4 +12,10 @@ if(TARGET dacvox_cli)
   add_executable(cuda_trace_prep cuda_trace_prep.c)
   target_link_libraries(cuda_trace_prep PRIVATE dacvox_cli)
   target_compile_options(cuda_trace_prep PRIVATE ${DACVOX_WARNINGS})
+  # the files it writes, against what the CLI writes for the same scene
+  if(DACVOX_BUILD_TESTS AND TARGET dacvox_tool AND CMAKE_HOST_UNIX)
+    add_test(NAME test_cuda_trace_prep
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cuda_trace_prep.sh $<TARGET_FILE:cuda_trace_prep>
+              $<TARGET_FILE:dacvox_tool> ${CMAKE_CURRENT_BINARY_DIR}/cuda-trace-prep)
+  endif()
 endif()
