@@ -88,14 +88,10 @@ int main(int argc, char **argv)
         return 1;
     }
     for (i = 0; i < frames && !bad; i++) {
-        /* bench's orbit: dacvox bench's path_camera with its default distance and elevation */
+        /* bench's orbit at its default distance */
         dacvox_camera cam;
         dacvox_ray_frame f;
-        memset(&cam, 0, sizeof cam);
-        cam.fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
-        cam.width = width;
-        cam.height = height;
-        if (dacvox_camera_orbit(&cam, s.bbox_min, s.bbox_max, 360.0 * i / frames, 20.0, 0.25, &e) != DACVOX_OK ||
+        if (cli_bench_camera(CLI_PATH_ORBIT, i, frames, 0, CLI_BENCH_DISTANCE, &s, width, height, &cam, &e) != DACVOX_OK ||
             dacvox_camera_frame(&cam, &f, &e) != DACVOX_OK) {
             fprintf(stderr, "cuda_trace_prep: camera: %s\n", e.message);
             bad = 1;

@@ -12,14 +12,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef enum bench_path { PATH_ORBIT = 0, PATH_APPROACH = 1, PATH_RANDOM = 2, PATH_COUNT = 3 } bench_path;
-static const char *const path_names[PATH_COUNT] = {"orbit", "approach", "random"};
+static const char *const path_names[CLI_PATH_COUNT] = {"orbit", "approach", "random"};
 
 #define BENCH_ELEVATION 20.0
-/* Camera distance, as dacvox_camera_orbit's scale (1: the bounding sphere spans half the view
- * height). 0.25 frames a model as the reference SVDAG32 measurement did: about half of a sphere
- * scene's rays hit it, nearly all of a Menger sponge's (the box covers the view). */
-#define BENCH_DISTANCE 0.25
 #define BENCH_APPROACH_FAR 4.0  /* approach path: from 4x to 0.5x that distance */
 #define BENCH_APPROACH_NEAR 0.5
 /* GPU warm-up per scene, path and variant: long enough for the card's clocks to climb */
@@ -31,7 +26,7 @@ typedef struct bench_args {
     uint32_t width, height;
     long long frames, warmup;
     double warm_seconds;    /* GPU: the warm-up rounds last at least this long */
-    int paths[PATH_COUNT];
+    int paths[CLI_PATH_COUNT];
     int variants[2];        /* [0] primary, [1] shadow */
     unsigned threads[BENCH_MAX_THREAD_COUNTS];
     int thread_counts;
@@ -42,7 +37,7 @@ typedef struct bench_args {
     int variant_generic;    /* --variant-generic: nor the variant's */
     int have_variant;       /* a variant is traced: --variant or --variant-generic */
     unsigned long long seed;
-    double distance;        /* scale of every path's camera distance (BENCH_DISTANCE by default) */
+    double distance;        /* scale of every path's camera distance (CLI_BENCH_DISTANCE by default) */
     const char *csv, *json;
     cli_scene_request req;
     const char *scenes[BENCH_MAX_SCENES];
@@ -53,7 +48,7 @@ typedef struct bench_row {
     char scene[96];
     cli_structure which;
     char device[16];        /* "cpu1", "cpu2", "gpu" */
-    bench_path path;
+    cli_bench_path path;
     int shadows;
     uint32_t width, height;
     long long frames;
@@ -79,8 +74,7 @@ static uint64_t rng_next(uint64_t *s)
 
 static double rng_unit(uint64_t *s) { return (double)(rng_next(s) >> 11) * (1.0 / 9007199254740992.0); }
 
-/* Camera of frame i of n along a path around the scene's box. */
-static dacvox_status path_camera(bench_path path, long long i, long long n, unsigned long long seed, double dist,
+dacvox_status cli_bench_camera(cli_bench_path path, long long i, long long n, unsigned long long seed, double dist,
                                  const cli_scene *s, uint32_t w, uint32_t h, dacvox_camera *cam, dacvox_error *e)
 {
     double u = n > 1 ? (double)i / (double)(n - 1) : 0.0;
@@ -88,10 +82,10 @@ static dacvox_status path_camera(bench_path path, long long i, long long n, unsi
     cam->fov_y_deg = DACVOX_CAMERA_DEFAULT_FOV;
     cam->width = w;
     cam->height = h;
-    if (path == PATH_ORBIT)
+    if (path == CLI_PATH_ORBIT)
         return dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, 360.0 * (double)i / (double)(n > 0 ? n : 1),
                                    BENCH_ELEVATION, dist, e);
-    if (path == PATH_APPROACH)
+    if (path == CLI_PATH_APPROACH)
         return dacvox_camera_orbit(cam, s->bbox_min, s->bbox_max, 30.0, BENCH_ELEVATION,
                                    dist * BENCH_APPROACH_FAR * pow(BENCH_APPROACH_NEAR / BENCH_APPROACH_FAR, u), e);
     {
@@ -165,7 +159,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     a->thread_counts = 2;
     a->baseline = 1;
     a->seed = 1;
-    a->distance = BENCH_DISTANCE;
+    a->distance = CLI_BENCH_DISTANCE;
     for (i = 1; i < argc; i++) {
         const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(s, "--size")) {
@@ -183,7 +177,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
                 return cli_fail(ctx, "bench: --warmup-seconds needs 0..60");
             i++;
         } else if (!strcmp(s, "--paths")) {
-            if (!parse_list(v, path_names, PATH_COUNT, a->paths))
+            if (!parse_list(v, path_names, CLI_PATH_COUNT, a->paths))
                 return cli_fail(ctx, "bench: --paths takes a list of orbit,approach,random");
             i++;
         } else if (!strcmp(s, "--rays")) {
@@ -422,7 +416,7 @@ static void fill_ratios(bench_row *rows, size_t n)
  * alike (one structure after the other, a model's one-thread ratio moved by up to 1.78x between
  * runs; in turns by 1.15x at most: docs/PERFORMANCE.md). */
 static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const dacvox_tracer tr[CLI_STRUCTURES],
-                   unsigned threads, bench_path path, int shadows, bench_row *rows[CLI_STRUCTURES], uint8_t *rgba)
+                   unsigned threads, cli_bench_path path, int shadows, bench_row *rows[CLI_STRUCTURES], uint8_t *rgba)
 {
     dacvox_render_options opt;
     long long f;
@@ -432,7 +426,7 @@ static int run_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, const 
     for (f = -a->warmup; f < a->frames; f++) {
         dacvox_camera cam;
         int w;
-        dacvox_status r = path_camera(path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width, a->height,
+        dacvox_status r = cli_bench_camera(path, f < 0 ? 0 : f, a->frames, a->seed, a->distance, s, a->width, a->height,
                                       &cam, &e);
         if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
         for (w = 0; w < CLI_STRUCTURES; w++) {
@@ -459,13 +453,13 @@ typedef enum gpu_pass { GPU_WARM, GPU_TIME, GPU_COUNT } gpu_pass;
 /* Frame f of the path for every structure in rows (NULL: not traced), in turn. GPU_WARM: untimed
  * (frame 0's camera); GPU_TIME: timed, nothing read back but one word; GPU_COUNT: untimed, the
  * image read back to count the rays and hits. */
-static int gpu_round(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_path path,
+static int gpu_round(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, cli_bench_path path,
                      const dacvox_render_options *opt, gpu_pass pass, long long f, bench_row *rows[CLI_STRUCTURES])
 {
     dacvox_camera cam;
     dacvox_error e;
     int w;
-    dacvox_status r = path_camera(path, pass == GPU_WARM ? 0 : f, a->frames, a->seed, a->distance, s, a->width,
+    dacvox_status r = cli_bench_camera(path, pass == GPU_WARM ? 0 : f, a->frames, a->seed, a->distance, s, a->width,
                                   a->height, &cam, &e);
     if (r != DACVOX_OK) return cli_fail_status(ctx, "bench: camera", r, &e);
     for (w = 0; w < CLI_STRUCTURES; w++) {
@@ -500,7 +494,7 @@ static int gpu_round(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_
  * (frame times of one binary moved by up to 2.5x between runs on an H100 while every frame was
  * read back: docs/PERFORMANCE.md). So the timed frames run back to back, and taking turns puts
  * any change left on every structure alike. */
-static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, bench_path path,
+static int run_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_gpu *gpu, cli_bench_path path,
                    int shadows, bench_row *rows[CLI_STRUCTURES])
 {
     dacvox_render_options opt;
@@ -534,7 +528,7 @@ static bench_row *push_row(bench_row **rows, size_t *n, size_t *cap)
 /* A row's index per device (CPU thread counts, then the GPU), structure, path and ray kind;
  * NO_ROW where none is traced. */
 #define NO_ROW ((size_t)-1)
-typedef size_t row_index[BENCH_MAX_THREAD_COUNTS + 1][CLI_STRUCTURES][PATH_COUNT][2];
+typedef size_t row_index[BENCH_MAX_THREAD_COUNTS + 1][CLI_STRUCTURES][CLI_PATH_COUNT][2];
 
 static void print_progress(cli_ctx *ctx, const bench_row *r)
 {
@@ -557,7 +551,7 @@ static int add_rows(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_s
         } else {
             snprintf(device, sizeof device, "cpu%u", a->threads[t]);
         }
-        for (p = 0; p < PATH_COUNT; p++)
+        for (p = 0; p < CLI_PATH_COUNT; p++)
             for (v = 0; v < 2; v++) {
                 bench_row *r;
                 if (!a->paths[p] || !a->variants[v]) continue;
@@ -566,7 +560,7 @@ static int add_rows(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_s
                 snprintf(r->scene, sizeof r->scene, "%s", s->name);
                 r->which = which;
                 strcpy(r->device, device);
-                r->path = (bench_path)p;
+                r->path = (cli_bench_path)p;
                 r->shadows = v;
                 r->width = a->width;
                 r->height = a->height;
@@ -590,12 +584,12 @@ static int bench_cpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cons
 {
     int t, p, v, w;
     for (t = 0; t < a->thread_counts; t++)
-        for (p = 0; p < PATH_COUNT; p++)
+        for (p = 0; p < CLI_PATH_COUNT; p++)
             for (v = 0; v < 2; v++) {
                 bench_row *turn[CLI_STRUCTURES];
                 if (!a->paths[p] || !a->variants[v]) continue;
                 turn_rows(rows, index, t, p, v, turn);
-                if (run_cpu(ctx, a, s, tr, a->threads[t], (bench_path)p, v, turn, rgba)) return 1;
+                if (run_cpu(ctx, a, s, tr, a->threads[t], (cli_bench_path)p, v, turn, rgba)) return 1;
                 for (w = 0; w < CLI_STRUCTURES; w++)
                     if (turn[w]) print_progress(ctx, turn[w]);
             }
@@ -608,14 +602,14 @@ static int bench_gpu(cli_ctx *ctx, const bench_args *a, const cli_scene *s, cli_
                      row_index index)
 {
     int p, v, w;
-    for (p = 0; p < PATH_COUNT; p++)
+    for (p = 0; p < CLI_PATH_COUNT; p++)
         for (v = 0; v < 2; v++) {
             bench_row *turn[CLI_STRUCTURES];
             int any = 0;
             turn_rows(rows, index, a->thread_counts, p, v, turn);
             for (w = 0; w < CLI_STRUCTURES; w++) any |= turn[w] != NULL;
             if (!any) continue;
-            if (run_gpu(ctx, a, s, gpu, (bench_path)p, v, turn)) return 1;
+            if (run_gpu(ctx, a, s, gpu, (cli_bench_path)p, v, turn)) return 1;
             for (w = 0; w < CLI_STRUCTURES; w++)
                 if (turn[w]) print_progress(ctx, turn[w]);
         }

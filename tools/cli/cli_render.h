@@ -44,6 +44,18 @@ typedef struct cli_scene_request {
 int cli_scene_load(cli_ctx *ctx, const char *spec, const cli_scene_request *req, cli_scene *out);
 void cli_scene_free(cli_scene *s);
 
+/* bench's camera paths, the thesis's three: a 360 degree orbit, an approach from far to near,
+ * seeded random jumps between points. */
+typedef enum cli_bench_path { CLI_PATH_ORBIT = 0, CLI_PATH_APPROACH = 1, CLI_PATH_RANDOM = 2, CLI_PATH_COUNT = 3 } cli_bench_path;
+/* bench's camera distance, as dacvox_camera_orbit's scale (1: the bounding sphere spans half the
+ * view height). 0.25 frames a model as the reference SVDAG32 measurement did: about half of a
+ * sphere scene's rays hit it, nearly all of a Menger sponge's (the box covers the view). */
+#define CLI_BENCH_DISTANCE 0.25
+/* The camera of frame i of n along path around s's box at distance dist, w x h pixels (bench's;
+ * bench/cuda_trace_prep's frames). */
+dacvox_status cli_bench_camera(cli_bench_path path, long long i, long long n, unsigned long long seed, double dist,
+                               const cli_scene *s, uint32_t w, uint32_t h, dacvox_camera *cam, dacvox_error *e);
+
 /* Which structure a tracer walks. */
 /* CLI_VARIANT: our blob again, in a GPU shader with other switches (bench --variant; the CPU
  * traces it as CLI_OURS). */
