@@ -8,15 +8,8 @@
 #include <math.h>
 #include <stdint.h>
 
-typedef struct dvt_vec3 {
-    float x, y, z;
-} dvt_vec3;
-typedef struct dvt_ivec3 {
-    int32_t x, y, z;
-} dvt_ivec3;
-typedef struct dvt_uvec3 {
-    uint32_t x, y, z;
-} dvt_uvec3;
+#include "../libdacvox/traverse_vec.h"
+
 typedef struct dvt_buf {
     const uint32_t *__restrict__ words;
     const uint32_t *__restrict__ level;

@@ -15,19 +15,10 @@
 
 #include "blob_layout.h"
 #include "traverse.h"
+#include "traverse_vec.h"
 #include "util.h"
 
 #include <math.h>
-
-typedef struct dvt_vec3 {
-    float x, y, z;
-} dvt_vec3;
-typedef struct dvt_ivec3 {
-    int32_t x, y, z;
-} dvt_ivec3;
-typedef struct dvt_uvec3 {
-    uint32_t x, y, z;
-} dvt_uvec3;
 
 /* x86-64 without -mpopcnt, with GCC or Clang 18+ on glibc: the batch functions below are built
  * twice, for CPUs with the POPCNT instruction and without, and the loader picks one (an ifunc;
