@@ -1,6 +1,7 @@
 /* Compute programs, uniforms, shader storage buffers and timed dispatches. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "gpu_internal.h"
+#include "gpu_log.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,28 +13,6 @@ static double wall_seconds(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* The line of a driver log for the one-line error message: the first that names an error
- * (NVIDIA's logs start with a "Compute info" title line), else the first. */
-static void error_line(const char *log, char *line, size_t size)
-{
-    const char *at = log, *p = log;
-    size_t n = 0;
-    while (*p) {
-        size_t len = strcspn(p, "\n");
-        const char *e = strstr(p, "error");
-        if (e && e < p + len) {
-            at = p;
-            break;
-        }
-        p += len + (p[len] == '\n');
-    }
-    while (at[n] && at[n] != '\n' && n + 1 < size) {
-        line[n] = at[n];
-        n++;
-    }
-    line[n] = '\0';
 }
 
 /* The shader's or program's info log into log (if any), its error line into err. */
@@ -51,7 +30,7 @@ static dacvox_status build_failure(dacvox_gpu *gpu, GLuint id, int is_program, c
         if (is_program) gl->GetProgramInfoLog(id, len, NULL, text);
         else gl->GetShaderInfoLog(id, len, NULL, text);
     }
-    error_line(text ? text : "", line, sizeof line);
+    dv_gpu_error_line(text ? text : "", line, sizeof line);
     if (log && log_size) {
         size_t n = text ? strlen(text) : 0;
         if (n >= log_size) n = log_size - 1;
