@@ -73,8 +73,17 @@ int main(int argc, char **argv)
         return 1;
     }
     const float *frame = (const float *)frame_words.data();
-    uint32_t *words[2] = {upload(read_words(dir, "ours.bin")), upload(read_words(dir, "svdag32.bin"))};
-    uint32_t *level = upload(read_words(dir, "levels.bin"));
+    std::vector<uint32_t> ours = read_words(dir, "ours.bin"), svdag32 = read_words(dir, "svdag32.bin"),
+                          levels = read_words(dir, "levels.bin");
+    /* the kernels read without checks: what cuda_trace_prep wrote, whole (a blob is exactly the
+     * header's total words long; the level table 20 levels of 16 words) */
+    if (ours.size() < 32 || ours[5] != ours.size() || svdag32.empty() || levels.size() != 20 * 16 || !width ||
+        !height) {
+        fprintf(stderr, "cuda_trace: %s does not hold cuda_trace_prep's files\n", dir);
+        return 1;
+    }
+    uint32_t *words[2] = {upload(ours), upload(svdag32)};
+    uint32_t *level = upload(levels);
     size_t pixels = (size_t)width * height;
     uint32_t *out[2];
     for (int k = 0; k < 2; k++) check(cudaMalloc(&out[k], pixels * 4), "cudaMalloc");

@@ -31,6 +31,7 @@ static int write_file(const char *dir, const char *name, const void *data, size_
     }
     n = bytes ? fwrite(data, 1, bytes, f) : 0;
     if (fclose(f) != 0 || n != bytes) {
+        remove(path); /* no half file */
         fprintf(stderr, "cuda_trace_prep: cannot write %s\n", path);
         return 1;
     }

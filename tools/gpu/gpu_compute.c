@@ -41,12 +41,20 @@ static dacvox_status build_failure(dacvox_gpu *gpu, GLuint id, int is_program, c
     return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "%s failed: %s", what, line[0] ? line : "(no log)");
 }
 
-/* DIR/program-N.SUFFIX for the N-th program this context dumps; NULL when it cannot be opened. */
-static FILE *dump_file(const char *dir, unsigned n, const char *suffix)
+/* DIR/program-N.SUFFIX holding parts[0..count) one after the other; removed again when a write
+ * fails, so that no half file stays. */
+static void dump_file(const char *dir, unsigned n, const char *suffix, const void *const *parts, const size_t *sizes,
+                      size_t count)
 {
     char path[4096];
-    if ((size_t)snprintf(path, sizeof path, "%s/program-%u.%s", dir, n, suffix) >= sizeof path) return NULL;
-    return fopen(path, "wb");
+    FILE *f;
+    size_t i;
+    int ok = 1;
+    if ((size_t)snprintf(path, sizeof path, "%s/program-%u.%s", dir, n, suffix) >= sizeof path) return;
+    f = fopen(path, "wb");
+    if (!f) return;
+    for (i = 0; i < count && ok; i++) ok = fwrite(parts[i], 1, sizes[i], f) == sizes[i];
+    if (fclose(f) != 0 || !ok) remove(path);
 }
 
 /* With DACVOX_GPU_DUMP_DIR set (a developer's switch, like DACVOX_GPU_PLATFORM), every program a
@@ -54,20 +62,18 @@ static FILE *dump_file(const char *dir, unsigned n, const char *suffix)
  * program-N.bin (glGetProgramBinary's answer: NVIDIA's holds the NV_gpu_program5 assembly), N
  * counting from 1 per context: what a driver made of a shader, to read beside another build's
  * (docs/PERFORMANCE.md). Files that cannot be written are skipped; the program is made anyway. */
-static void dump_program(dacvox_gpu *gpu, GLuint prog, const char *const *sources, size_t count)
+static void dump_program(dacvox_gpu *gpu, const char *dir, GLuint prog, const char *const *sources, size_t count)
 {
-    const char *dir = getenv("DACVOX_GPU_DUMP_DIR");
     dv_gl *gl = &gpu->gl;
+    const void *parts[64];
+    size_t sizes[64], i;
     GLint len = 0;
-    FILE *f;
-    size_t i;
-    if (!dir || !dir[0]) return;
     gpu->programs_dumped++;
-    f = dump_file(dir, gpu->programs_dumped, "glsl");
-    if (f) {
-        for (i = 0; i < count; i++) fputs(sources[i], f);
-        fclose(f);
+    for (i = 0; i < count; i++) { /* count <= 64: checked by dacvox_gpu_program_create */
+        parts[i] = sources[i];
+        sizes[i] = strlen(sources[i]);
     }
+    dump_file(dir, gpu->programs_dumped, "glsl", parts, sizes, count);
     gl->GetProgramiv(prog, GL_PROGRAM_BINARY_LENGTH, &len);
     if (len > 0) {
         void *bin = malloc((size_t)len);
@@ -75,10 +81,10 @@ static void dump_program(dacvox_gpu *gpu, GLuint prog, const char *const *source
         GLenum format = 0;
         if (bin) {
             gl->GetProgramBinary(prog, len, &got, &format, bin);
-            f = got > 0 ? dump_file(dir, gpu->programs_dumped, "bin") : NULL;
-            if (f) {
-                fwrite(bin, 1, (size_t)got, f);
-                fclose(f);
+            if (got > 0) {
+                const void *part = bin;
+                size_t size = (size_t)got;
+                dump_file(dir, gpu->programs_dumped, "bin", &part, &size, 1);
             }
             free(bin);
         }
@@ -95,7 +101,9 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     GLint ok = 0;
     dacvox_status st;
     dacvox_gpu_program *p;
+    const char *dump_dir = getenv("DACVOX_GPU_DUMP_DIR");
     if (program) *program = NULL;
+    if (dump_dir && !dump_dir[0]) dump_dir = NULL;
     if (log && log_size) log[0] = '\0';
     if (!gpu || !sources || !count || !program || count > 64)
         return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "bad program arguments");
@@ -112,7 +120,7 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     }
     prog = gl->CreateProgram();
     gl->AttachShader(prog, shader);
-    if (getenv("DACVOX_GPU_DUMP_DIR")) gl->ProgramParameteri(prog, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+    if (dump_dir) gl->ProgramParameteri(prog, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
     gl->LinkProgram(prog);
     gl->DeleteShader(shader); /* stays alive while attached */
     gl->GetProgramiv(prog, GL_LINK_STATUS, &ok);
@@ -129,7 +137,7 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     p->gpu = gpu;
     p->id = prog;
     *program = p;
-    dump_program(gpu, prog, sources, count);
+    if (dump_dir) dump_program(gpu, dump_dir, prog, sources, count);
     return dv_gpu_check(gpu, "program", err);
 }
 
