@@ -93,6 +93,13 @@ void load(app &a, const std::string &path)
     try {
         auto s = std::make_unique<viewer::loaded_scene>(viewer::load_scene(path));
         a.gpu->upload(*s);
+        {
+            // what our shader was compiled for, on one line (the shared stack included)
+            std::string spec = a.gpu->specialization();
+            for (char &c : spec)
+                if (c == '\n') c = ';';
+            std::fprintf(stderr, "dacvox_viewer: %s: our shader for %s\n", path.c_str(), spec.c_str());
+        }
         a.scene = std::move(s);
         a.orbit = viewer::orbit_camera{};
         a.orbit.azimuth = a.opt.orbit_deg;

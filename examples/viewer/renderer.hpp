@@ -24,6 +24,8 @@ public:
     renderer &operator=(const renderer &) = delete;
 
     void upload(const loaded_scene &s);
+    // The lines our blob's program was compiled with at the last upload (its specialisation).
+    const std::string &specialization() const { return spec_; }
     // Traces one frame of the camera (its size is the target's) into the texture, then draws
     // it over the current framebuffer. Returns the GPU time of the trace in seconds (the
     // previous frame's, to avoid a stall; 0 until one is known).

@@ -16,8 +16,9 @@ run() { # out.png azimuth [flags...]
   local out="$1" az="$2"; shift 2
   set +e
   xvfb-run -a "${VIEWER_ENV[@]}" "$VIEWER" "$WORK/scene.vox" --size 256x192 --frames 4 --camera "orbit:$az" --screenshot "$out" "$@" \
-    >"$out.status"
+    >"$out.status" 2>"$out.log"
   local rc=$?
+  cat "$out.log" >&2
   set -e
   if [ $rc -eq 77 ]; then echo "no OpenGL 4.3 context under xvfb: skipped"; exit 77; fi
   [ $rc -eq 0 ]
@@ -29,6 +30,9 @@ run "$WORK/ours_30.png" 30
 mrays=$(sed -n 's/.* \([0-9.]*\) Mrays\/s (\(GPU timer\|frame time\)).*/\1/p' "$WORK/ours_30.png.status")
 cat "$WORK/ours_30.png.status"
 awk -v m="${mrays:-0}" 'BEGIN { exit !(m > 0) }' || { echo "viewer: no positive Mrays/s in its status line" >&2; exit 1; }
+# The scene has at most 7 inner levels: our shader keeps its stack in shared memory, as the CLI's.
+grep -q "our shader for .*DACVOX_INNER_LEVELS [1-7];.*DACVOX_SHARED_STACK 1" "$WORK/ours_30.png.log" ||
+  { echo "viewer: our shader without the shared-memory stack" >&2; exit 1; }
 if [ -n "$CLI" ]; then
   "$CLI" render "$WORK/scene.vox" -o "$WORK/cli_30.png" --size 256x192 --orbit 30 --distance 1 --threads 1
   "$REF" diff "$WORK/cli_30.png" "$WORK/ours_30.png" 0.5
