@@ -134,29 +134,40 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
  * generic: every blob renders what the CPU renders, and cli_gpu_specialization names what the
  * shader was compiled for, with the shared-memory stack up to 7 inner levels (the fourth scene
  * has 8). */
+static int cli_status(int argc, const char **args);
+
 static void check_specialization(void)
 {
-    static const char *const specs[4] = {"gen:menger:3", "gen:sphere:64", "gen:menger:3", "gen:shell:300"};
-    cli_scene s[4];
+    /* the last: gen:shell:300's 8 inner levels again, without unique children (2-word stack) */
+    static const char *const specs[5] = {"gen:menger:3", "gen:sphere:64", "gen:menger:3", "gen:shell:300",
+                                         "shell300_plain.dacvox"};
+    static const int shared_stack[5] = {1, 1, 1, 0, 1};
+    const char *convert[7] = {"dacvox", "convert", "gen:shell:300", NULL, "--read-cost", "64", NULL};
+    char plain[512];
+    cli_scene s[5];
     cli_scene_request req;
     cli_ctx ctx = quiet();
-    char want[4][DACVOX_GLSL_DEFINES_SIZE + 32];
+    char want[5][DACVOX_GLSL_DEFINES_SIZE + 32];
     int k, generic, round;
-    for (k = 0; k < 4; k++) {
+    snprintf(plain, sizeof plain, "%s", tu_tmp_path(specs[4]));
+    convert[3] = plain;
+    CHECK(cli_status(6, convert) == 0);
+    for (k = 0; k < 5; k++) {
         memset(&req, 0, sizeof req);
         req.geometry_only = k == 2;
-        if (cli_scene_load(&ctx, specs[k], &req, &s[k])) {
+        if (cli_scene_load(&ctx, k == 4 ? plain : specs[k], &req, &s[k])) {
             CHECK_MSG(0, "cannot load %s", specs[k]);
             while (k-- > 0) cli_scene_free(&s[k]);
             return;
         }
         CHECK_STATUS(dacvox_blob_glsl_defines(s[k].words, s[k].num_words, want[k], sizeof want[k], NULL), DACVOX_OK);
         CHECK((s[k].words[DV_BLOB_HDR_INNER_LEVELS] <= 7) == (k < 3));
-        if (k < 3) strcat(want[k], "#define DACVOX_SHARED_STACK 1\n");
+        CHECK((strstr(want[k], "#define DACVOX_UNIQUE_CHILDREN 0\n") != NULL) == (k == 4));
+        if (shared_stack[k]) strcat(want[k], "#define DACVOX_SHARED_STACK 1\n");
     }
-    /* four different specialisations, else the recompiles are not exercised */
-    for (k = 0; k < 4; k++)
-        for (round = k + 1; round < 4; round++) CHECK(strcmp(want[k], want[round]) != 0);
+    /* five different specialisations, else the recompiles are not exercised */
+    for (k = 0; k < 5; k++)
+        for (round = k + 1; round < 5; round++) CHECK(strcmp(want[k], want[round]) != 0);
     for (generic = 0; generic < 2; generic++) {
         cli_gpu *gpu = NULL;
         dacvox_error e;
@@ -164,8 +175,8 @@ static void check_specialization(void)
             CHECK_MSG(0, "cli_gpu_open: %s", e.message);
             break;
         }
-        for (round = 0; round < 5; round++) {
-            k = round % 4;
+        for (round = 0; round < 6; round++) {
+            k = round % 5;
             compare(gpu, &s[k], CLI_OURS, 30.0 + 90.0 * round, round & 1);
             CHECK_MSG(!strcmp(cli_gpu_specialization(gpu, CLI_OURS), generic ? "" : want[k]),
                       "%s%s: shader for '%s'", specs[k], k == 2 ? " (geometry)" : "",
@@ -173,7 +184,7 @@ static void check_specialization(void)
         }
         cli_gpu_close(gpu);
     }
-    printf("our blob's shader specialised per blob (four in turn) and generic: the CPU's images\n");
+    printf("our blob's shader specialised per blob (five in turn) and generic: the CPU's images\n");
     {
         /* the caller's switches decide: DACVOX_SHARED_STACK 0 keeps the local stack */
         cli_gpu *gpu = NULL;
@@ -211,7 +222,7 @@ static void check_specialization(void)
         }
         free(later);
     }
-    for (k = 0; k < 4; k++) cli_scene_free(&s[k]);
+    for (k = 0; k < 5; k++) cli_scene_free(&s[k]);
 }
 
 /* Each structure keeps its own buffers: two different scenes uploaded as two structures of one

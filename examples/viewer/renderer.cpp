@@ -139,11 +139,14 @@ renderer::~renderer()
 void renderer::upload(const loaded_scene &s)
 {
     // Our program leaves out what this blob does not use (glsl/README.md, "Specialising"), and
-    // keeps the per-ray stack in shared memory for scenes of up to 7 inner levels, as dacvox
-    // render --gpu does: faster there on NVIDIA cards, slower on deeper ones (docs/PERFORMANCE.md).
+    // keeps the per-ray stack in shared memory when it takes at most 21 words per invocation (3
+    // per inner level, 2 without unique children), as dacvox render --gpu does: faster there on
+    // NVIDIA cards, slower on deeper stacks (docs/PERFORMANCE.md).
     std::string spec = s.blob->glsl_defines();
     std::size_t inner = spec.find("DACVOX_INNER_LEVELS ");
-    if (inner != std::string::npos && std::stoul(spec.substr(inner + 20)) <= 7) spec += "#define DACVOX_SHARED_STACK 1\n";
+    unsigned long words = spec.find("DACVOX_UNIQUE_CHILDREN 0\n") != std::string::npos ? 2 : 3;
+    if (inner != std::string::npos && words * std::stoul(spec.substr(inner + 20)) <= 21)
+        spec += "#define DACVOX_SHARED_STACK 1\n";
     if (spec != spec_) {
         GLuint p = trace_program(spec.c_str());
         glDeleteProgram(trace_[0]);

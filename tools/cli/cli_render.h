@@ -107,7 +107,7 @@ dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, int generic, dacv
  * unspecialised (generic); before its upload. */
 dacvox_status cli_gpu_set_variant(cli_gpu *gpu, const char *defines, int generic, dacvox_error *err);
 /* The specialisation lines our blob's (or the variant's) shader was last compiled with, the
- * shared-memory stack's included (CLI_SHARED_STACK_MAX_INNER in cli_render_gpu.c); "" when
+ * shared-memory stack's included (CLI_SHARED_STACK_MAX_WORDS in cli_render_gpu.c); "" when
  * generic or not yet uploaded. */
 const char *cli_gpu_specialization(const cli_gpu *gpu, cli_structure which);
 /* The GL renderer and version strings, for reports. */

@@ -56,13 +56,16 @@ int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec)
 
 #define CLI_GPU_GROUP 8u
 /* Our blob's specialised shaders keep the per-ray stack in shared memory (DACVOX_SHARED_STACK)
- * for blobs of at most this many inner levels, unless the caller's switches name it. NVIDIA H100,
- * side by side: 1.02x-1.16x faster up to 7 levels (the thesis models, generated scenes up to
- * 256^3), mostly slower from 8 on (0.72x-0.95x on colour scenes of 512^3 and more, whose caches
- * the shared array takes from). The generic shader's stack is 20 levels deep, too much for
- * shared memory. llvmpipe runs 1.2x slower with it, which the GPU path there accepts for one rule
- * that its tests exercise (docs/PERFORMANCE.md). */
-#define CLI_SHARED_STACK_MAX_INNER 7u
+ * when it takes at most this many words per invocation (3 per inner level, 2 for a blob without
+ * unique children: glsl/dacvox.glsl's DVT_STACK_WORDS), unless the caller's switches name it.
+ * Side by side on NVIDIA H100 and H200 cards: 1.02x-1.16x faster on 3-word stacks up to 7 levels
+ * (the thesis models, generated scenes up to 256^3), mostly slower from 8 on (0.72x-0.95x on
+ * colour scenes of 512^3 and more, whose caches the shared array takes from); 1.32x faster on
+ * 2-word stacks of 9 and 10 levels (sphere 1024 and terrain 2048 with --read-cost 64). The
+ * generic shader's stack is 20 levels deep, too much for shared memory. llvmpipe runs 1.2x slower
+ * with it, which the GPU path there accepts for one rule that its tests exercise
+ * (docs/PERFORMANCE.md). */
+#define CLI_SHARED_STACK_MAX_WORDS 21u
 /* the blob's specialisation lines and the stack's */
 #define CLI_GPU_SPEC_SIZE (DACVOX_GLSL_DEFINES_SIZE + 32)
 
@@ -253,7 +256,8 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
                  (unsigned)(which == CLI_SVDAG32 ? s->svdag32.words[DV_SVDAG32_LEAF_DEPTH]
                                                  : s->thesis.words[DV_THESIS_TRACE_LEVELS] - 1u));
     if (st == DACVOX_OK && spec[0] && (which == CLI_OURS || which == CLI_VARIANT) &&
-        s->words[DV_BLOB_HDR_INNER_LEVELS] <= CLI_SHARED_STACK_MAX_INNER &&
+        (strstr(spec, "#define DACVOX_UNIQUE_CHILDREN 0\n") ? 2u : 3u) * s->words[DV_BLOB_HDR_INNER_LEVELS] <=
+            CLI_SHARED_STACK_MAX_WORDS &&
         !strstr(which == CLI_OURS ? g->defines : g->variant, "#define DACVOX_SHARED_STACK "))
         strcat(spec, "#define DACVOX_SHARED_STACK 1\n");
     if (st == DACVOX_OK) st = program_for(g, which, spec, err);
