@@ -7,6 +7,7 @@
 #   a.csv         ours (specialised per blob), SVDAG32 and thesis on the thesis models
 #   b.csv         the same on the default, --read-cost 1 and --read-cost 8 blobs of those models
 #   c.csv         ours and SVDAG32 on sphere 1024 and terrain 2048 (no thesis DAC)
+#   d.csv         ours on their --read-cost 8 and 64 blobs (B/), against c.csv's default blobs
 #   q.csv         with QUICK=1 only: ours, generic (variant), SVDAG32 and thesis, thesis models
 cd "$(dirname "$0")"
 for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
@@ -43,4 +44,5 @@ while read -r name where defs; do
   fi
 done < variants.txt
 timeout ${LIMIT_C:-120} ./dacvox bench gen:sphere:1024 gen:terrain:2048 $B --frames 8 --csv $R/c.csv 2>&1 | q; save
+timeout ${LIMIT_D:-60} ./dacvox bench B/*.dacvox $B --frames 8 --no-baseline --csv $R/d.csv 2>&1 | q; save
 ls $R

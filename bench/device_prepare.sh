@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fills .devbench/ (git-ignored) for one call of the device tool (../.library/device): a
 # Release CLI with its libpng/libz, the 13 thesis models from ../shared/corpus/thesis, each also
-# as a default, a --read-cost 1 and a --read-cost 8 blob, vk_shader_stats and the SPIR-V of every switch that
+# as a default, a --read-cost 1 and a --read-cost 8 blob, the deep scenes (sphere 1024, terrain
+# 2048) in B/ as --read-cost 8 and 64 blobs, vk_shader_stats and the SPIR-V of every switch that
 # bench/device_ab.sh times. Then, on the card (carry .gl and .devbench):
 #   cd .devbench && bash device_ab.sh
 set -euo pipefail
@@ -24,6 +25,11 @@ for m in "$d"/T/*.vox; do
   "$d/dacvox" convert "$m" "$d/R/${b}_d.dacvox" >/dev/null
   "$d/dacvox" convert "$m" "$d/R/${b}_p.dacvox" --read-cost 8 >/dev/null
   "$d/dacvox" convert "$m" "$d/R/${b}_1.dacvox" --read-cost 1 >/dev/null
+done
+mkdir -p "$d/B"
+for rc in 8 64; do
+  "$d/dacvox" convert gen:sphere:1024 "$d/B/sphere1024_$rc.dacvox" --read-cost $rc >/dev/null
+  "$d/dacvox" convert gen:terrain:2048 "$d/B/terrain2048_$rc.dacvox" --read-cost $rc >/dev/null
 done
 cc -std=c99 -O2 -Wall -o "$d/vk_shader_stats" "$root/bench/vk_shader_stats.c" -lvulkan
 rm -rf "$d/vk"
