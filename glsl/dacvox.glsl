@@ -20,11 +20,13 @@
  *                         memory; every invocation of the work group must then call
  *                         dacvox_load_levels() (it contains a barrier) before tracing.
  *   DACVOX_SHARED_STACK   keep the per-ray stack in shared memory, one column per invocation
- *                         (4 x DACVOX_INNER_LEVELS x 3 bytes per invocation, 20 levels when not
- *                         specialised); the work group's size must be declared before this file.
- *                         Compute shaders only. NVIDIA H100/H200: 1.04x-1.16x faster on the
+ *                         (3 words per inner level of DACVOX_INNER_LEVELS, 2 without unique
+ *                         children or with DACVOX_SVDAG32; 20 levels when not specialised);
+ *                         the work group's size must be declared before this file. Compute
+ *                         shaders only. NVIDIA H100/H200: 1.04x-1.16x faster on the
  *                         thesis models (1.4x without unique children), 0.72x-0.95x on colour
- *                         scenes of 8 or more inner levels; llvmpipe 1.2x slower
+ *                         scenes of 8 or more inner levels, 1.32x on 2-word stacks of 9 and 10
+ *                         (H200); llvmpipe 1.2x slower
  *                         (docs/PERFORMANCE.md). 0 or undefined: a local array per invocation.
  *   DACVOX_SVDAG32        trace a Kampe SVDAG32 buffer (libdacvox's baseline, baseline.h) with the
  *                         same skeleton instead of a .dacvox blob (benchmarks).
@@ -1233,10 +1235,8 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     n = dvt_root(DVT_BUF_ARG lv, s);
     DVT_STACK_MASK(0) = n.mask;
     DVT_STACK_A(0) = n.a;
-#ifndef DACVOX_SVDAG32
-#ifndef DVT_NO_UNIQUE
+#if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
     DVT_STACK_B(0) = n.b;
-#endif
 #endif
     f.lo = 0u;
     f.hi = 0u;

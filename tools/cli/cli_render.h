@@ -100,8 +100,8 @@ typedef struct cli_gpu cli_gpu;
 /* defines (may be NULL): cli_gpu_add_define's lines, put before the include in our blob's
  * shader only (the baselines' shaders are compiled as always). Our blob's shader is compiled
  * for each blob's specialisation (dacvox_blob_glsl_defines) at its upload, unless generic, with
- * the per-ray stack in shared memory for blobs of up to 7 inner levels (unless defines name
- * DACVOX_SHARED_STACK). */
+ * the per-ray stack in shared memory where it takes at most CLI_SHARED_STACK_MAX_WORDS words per
+ * invocation (unless defines name DACVOX_SHARED_STACK). */
 dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, int generic, dacvox_error *err);
 /* The switches (cli_gpu_add_define's lines) of the CLI_VARIANT shader, and whether it is left
  * unspecialised (generic); before its upload. */

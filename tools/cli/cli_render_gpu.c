@@ -66,6 +66,13 @@ int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec)
  * with it, which the GPU path there accepts for one rule that its tests exercise
  * (docs/PERFORMANCE.md). */
 #define CLI_SHARED_STACK_MAX_WORDS 21u
+
+/* 1 when a blob of `inner` inner levels with specialisation lines spec gets the shared stack. */
+static int shared_stack_fits(const char *spec, uint32_t inner)
+{
+    uint32_t words = strstr(spec, "#define DACVOX_UNIQUE_CHILDREN 0\n") ? 2u : 3u;
+    return words * inner <= CLI_SHARED_STACK_MAX_WORDS;
+}
 /* the blob's specialisation lines and the stack's */
 #define CLI_GPU_SPEC_SIZE (DACVOX_GLSL_DEFINES_SIZE + 32)
 
@@ -256,8 +263,7 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
                  (unsigned)(which == CLI_SVDAG32 ? s->svdag32.words[DV_SVDAG32_LEAF_DEPTH]
                                                  : s->thesis.words[DV_THESIS_TRACE_LEVELS] - 1u));
     if (st == DACVOX_OK && spec[0] && (which == CLI_OURS || which == CLI_VARIANT) &&
-        (strstr(spec, "#define DACVOX_UNIQUE_CHILDREN 0\n") ? 2u : 3u) * s->words[DV_BLOB_HDR_INNER_LEVELS] <=
-            CLI_SHARED_STACK_MAX_WORDS &&
+        shared_stack_fits(spec, s->words[DV_BLOB_HDR_INNER_LEVELS]) &&
         !strstr(which == CLI_OURS ? g->defines : g->variant, "#define DACVOX_SHARED_STACK "))
         strcat(spec, "#define DACVOX_SHARED_STACK 1\n");
     if (st == DACVOX_OK) st = program_for(g, which, spec, err);
