@@ -20,7 +20,8 @@ foreach(src ${DACVOX_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     DACVOX_CORPUS_DIR="${DACVOX_CORPUS_DIR}"
     DACVOX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    DACVOX_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    DACVOX_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    DACVOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()

@@ -29,7 +29,7 @@ file(READ "${_glsl}" _hex HEX)
 string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," DACVOX_GLSL_BYTES "${_hex}")
 configure_file(gpu_glsl_source.c.in "${CMAKE_CURRENT_BINARY_DIR}/gpu_glsl_source.c" @ONLY)
 
-add_library(dacvox_gpu STATIC gpu_context.c gpu_compute.c gpu_log.c "${CMAKE_CURRENT_BINARY_DIR}/gpu_glsl_source.c")
+add_library(dacvox_gpu STATIC gpu_context.c gpu_compute.c gpu_log.c gpu_spirv.c "${CMAKE_CURRENT_BINARY_DIR}/gpu_glsl_source.c")
 target_include_directories(dacvox_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${DACVOX_GL_INCLUDE_DIR})
 target_compile_options(dacvox_gpu PRIVATE ${DACVOX_WARNINGS})

@@ -61,7 +61,10 @@ const char *dacvox_gpu_glsl_source(void);
  * (else its first line) in err, and the whole log in log[0..log_size) when log is not NULL.
  * With the environment variable DACVOX_GPU_DUMP_DIR set, each linked program is also written
  * there as program-N.glsl (the sources) and program-N.bin (the driver's program binary; NVIDIA's
- * holds the NV_gpu_program5 assembly), N counting from 1 per context. */
+ * holds the NV_gpu_program5 assembly), N counting from 1 per context. With DACVOX_GPU_SPIRV_DIR
+ * set and a context that takes SPIR-V (GL 4.6 or GL_ARB_gl_spirv; dacvox_gpu_describe says so),
+ * a program whose sources have a module DIR/KEY.spv there is made from it instead, and one that
+ * has none writes its sources as DIR/KEY.comp for bench/gl_spirv.sh (tools/gpu/gpu_spirv.c). */
 dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sources, size_t count,
                                         dacvox_gpu_program **program, char *log, size_t log_size,
                                         dacvox_error *err);

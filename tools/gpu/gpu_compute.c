@@ -101,21 +101,37 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     GLint ok = 0;
     dacvox_status st;
     dacvox_gpu_program *p;
-    const char *dump_dir = getenv("DACVOX_GPU_DUMP_DIR");
+    const char *dump_dir = getenv("DACVOX_GPU_DUMP_DIR"), *spirv_dir = getenv("DACVOX_GPU_SPIRV_DIR");
+    uint32_t *spirv = NULL;
+    size_t spirv_bytes = 0;
     if (program) *program = NULL;
     if (dump_dir && !dump_dir[0]) dump_dir = NULL;
     if (log && log_size) log[0] = '\0';
     if (!gpu || !sources || !count || !program || count > 64)
         return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "bad program arguments");
     gl = &gpu->gl;
+    if (spirv_dir && spirv_dir[0] && gl->SpecializeShader)
+        dv_gpu_spirv_find(spirv_dir, sources, count, &spirv, &spirv_bytes);
     shader = gl->CreateShader(GL_COMPUTE_SHADER);
-    if (!shader) return dv_gpu_error(err, DACVOX_ERROR_INTERNAL, "glCreateShader failed");
-    gl->ShaderSource(shader, (GLsizei)count, (const GLchar *const *)sources, NULL);
-    gl->CompileShader(shader);
+    if (!shader) {
+        free(spirv);
+        return dv_gpu_error(err, DACVOX_ERROR_INTERNAL, "glCreateShader failed");
+    }
+    if (spirv) {
+        gl->ShaderBinary(1, &shader, GL_SHADER_BINARY_FORMAT_SPIR_V, spirv, (GLsizei)spirv_bytes);
+        gl->SpecializeShader(shader, "main", 0, NULL, NULL);
+    } else {
+        gl->ShaderSource(shader, (GLsizei)count, (const GLchar *const *)sources, NULL);
+        gl->CompileShader(shader);
+    }
     gl->GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
+        int i;
+        free(spirv);
         st = build_failure(gpu, shader, 0, "compute shader compile", log, log_size, err);
         gl->DeleteShader(shader);
+        /* a module the driver refused also raises GL errors: not the next call's */
+        for (i = 0; i < 8 && gl->GetError() != GL_NO_ERROR; i++) {}
         return st;
     }
     prog = gl->CreateProgram();
@@ -125,17 +141,24 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     gl->DeleteShader(shader); /* stays alive while attached */
     gl->GetProgramiv(prog, GL_LINK_STATUS, &ok);
     if (!ok) {
+        free(spirv);
         st = build_failure(gpu, prog, 1, "program link", log, log_size, err);
         gl->DeleteProgram(prog);
         return st;
     }
     p = (dacvox_gpu_program *)calloc(1, sizeof *p);
     if (!p) {
+        free(spirv);
         gl->DeleteProgram(prog);
         return dv_gpu_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
     }
     p->gpu = gpu;
     p->id = prog;
+    if (spirv) {
+        p->spirv = 1;
+        dv_gpu_spirv_uniforms(p, spirv, spirv_bytes);
+        free(spirv);
+    }
     *program = p;
     if (dump_dir) dump_program(gpu, dump_dir, prog, sources, count);
     return dv_gpu_check(gpu, "program", err);
@@ -151,7 +174,14 @@ void dacvox_gpu_program_destroy(dacvox_gpu_program *program)
 static dacvox_status location(dacvox_gpu_program *program, const char *name, GLint *loc, dacvox_error *err)
 {
     if (!program || !name) return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "NULL argument");
-    *loc = program->gpu->gl.GetUniformLocation(program->id, name);
+    if (program->spirv) {
+        unsigned i;
+        *loc = -1;
+        for (i = 0; i < program->uniform_count && *loc < 0; i++)
+            if (strcmp(program->uniforms[i].name, name) == 0) *loc = program->uniforms[i].location;
+    } else {
+        *loc = program->gpu->gl.GetUniformLocation(program->id, name);
+    }
     if (*loc < 0) return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "no active uniform \"%.64s\"", name);
     return DACVOX_OK;
 }

@@ -93,6 +93,27 @@ static int load_gl(dv_gl *gl, dv_gpu_proc (*get)(const char *), char *why, size_
     return 1;
 }
 
+/* SPIR-V shaders (DACVOX_GPU_SPIRV_DIR) where the context is 4.6 or has GL_ARB_gl_spirv: loaders
+ * hand out stubs for any name, so the extension list decides. */
+static void load_spirv(dv_gl *gl, dv_gpu_proc (*get)(const char *), GLint major, GLint minor)
+{
+    PFNGLGETSTRINGIPROC get_string_i = (PFNGLGETSTRINGIPROC)get("glGetStringi");
+    GLint n = 0, i;
+    int have = major > 4 || (major == 4 && minor >= 6);
+    if (!have && get_string_i) {
+        gl->GetIntegerv(GL_NUM_EXTENSIONS, &n);
+        for (i = 0; i < n && !have; i++) {
+            const char *name = (const char *)get_string_i(GL_EXTENSIONS, (GLuint)i);
+            have = name && strcmp(name, "GL_ARB_gl_spirv") == 0;
+        }
+    }
+    if (!have) return;
+    gl->ShaderBinary = (PFNGLSHADERBINARYPROC)get("glShaderBinary");
+    gl->SpecializeShader = (PFNGLSPECIALIZESHADERPROC)get(major > 4 || minor >= 6 ? "glSpecializeShader"
+                                                                                  : "glSpecializeShaderARB");
+    if (!gl->ShaderBinary || !gl->SpecializeShader) gl->ShaderBinary = NULL, gl->SpecializeShader = NULL;
+}
+
 static int open_platform(dv_gpu_platform *p, const char *name, char *why, size_t why_size)
 {
     memset(p, 0, sizeof *p);
@@ -114,7 +135,7 @@ static int finish_context(dacvox_gpu *gpu, char *why, size_t why_size)
     GLint major = 0, minor = 0, v = 0;
     GLint64 size = 0;
     unsigned i;
-    const char *renderer;
+    const char *renderer, *spirv_dir;
     if (!load_gl(gl, gpu->platform.get_proc, why, why_size)) return 0;
     gl->GetIntegerv(GL_MAJOR_VERSION, &major);
     gl->GetIntegerv(GL_MINOR_VERSION, &minor);
@@ -122,6 +143,7 @@ static int finish_context(dacvox_gpu *gpu, char *why, size_t why_size)
         snprintf(why, why_size, "OpenGL %d.%d, compute shaders need 4.3", (int)major, (int)minor);
         return 0;
     }
+    load_spirv(gl, gpu->platform.get_proc, major, minor);
     gl->GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &size);
     gpu->max_buffer_bytes = size > 0 ? (uint64_t)size : 0;
     for (i = 0; i < 3; i++) {
@@ -133,6 +155,13 @@ static int finish_context(dacvox_gpu *gpu, char *why, size_t why_size)
     gpu->software_timer = strstr(renderer, "llvmpipe") || strstr(renderer, "softpipe") || strstr(renderer, "swrast");
     snprintf(gpu->description, sizeof gpu->description, "%s: %s, %s", gpu->platform.name, renderer,
              (const char *)gl->GetString(GL_VERSION));
+    spirv_dir = getenv("DACVOX_GPU_SPIRV_DIR");
+    if (spirv_dir && spirv_dir[0]) {
+        size_t used = strlen(gpu->description);
+        snprintf(gpu->description + used, sizeof gpu->description - used, ", %s",
+                 gl->SpecializeShader ? "programs from SPIR-V where DACVOX_GPU_SPIRV_DIR has them"
+                                      : "no SPIR-V shaders: DACVOX_GPU_SPIRV_DIR ignored");
+    }
     return dv_gpu_check(gpu, "context", NULL) == DACVOX_OK;
 }
 

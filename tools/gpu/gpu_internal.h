@@ -50,6 +50,9 @@ typedef struct dv_gl {
     PFNGLGETQUERYOBJECTUI64VPROC GetQueryObjectui64v;
     PFNGLPROGRAMPARAMETERIPROC ProgramParameteri;
     PFNGLGETPROGRAMBINARYPROC GetProgramBinary;
+    /* optional (GL 4.6 or ARB_gl_spirv): NULL when the driver has no SPIR-V shaders */
+    PFNGLSHADERBINARYPROC ShaderBinary;
+    PFNGLSPECIALIZESHADERPROC SpecializeShader;
 } dv_gl;
 
 struct dacvox_gpu {
@@ -62,9 +65,20 @@ struct dacvox_gpu {
     unsigned programs_dumped; /* DACVOX_GPU_DUMP_DIR: programs written so far */
 };
 
+/* A uniform's location as a SPIR-V module declares it (OpName, OpDecorate Location): drivers
+ * need not keep names for SPIR-V programs (Mesa does not), so lookups go through this table. */
+#define DV_GPU_SPIRV_UNIFORMS 32
+typedef struct {
+    char name[32];
+    GLint location;
+} dv_gpu_uniform_location;
+
 struct dacvox_gpu_program {
     dacvox_gpu *gpu;
     GLuint id;
+    int spirv; /* made from SPIR-V: uniforms by the table below */
+    unsigned uniform_count;
+    dv_gpu_uniform_location uniforms[DV_GPU_SPIRV_UNIFORMS];
 };
 
 struct dacvox_gpu_buffer {
@@ -82,5 +96,11 @@ dacvox_status dv_gpu_error(dacvox_error *err, dacvox_status status, const char *
 
 /* The pending GL error as a status (OUT_OF_MEMORY or INTERNAL), with what failed. */
 dacvox_status dv_gpu_check(dacvox_gpu *gpu, const char *what, dacvox_error *err);
+
+/* gpu_spirv.c (DACVOX_GPU_SPIRV_DIR): 1 with DIR/KEY.spv's module in *code (malloc'd, *bytes
+ * long) for these sources; 0 when there is none, after writing them to DIR/KEY.comp. */
+int dv_gpu_spirv_find(const char *dir, const char *const *sources, size_t count, uint32_t **code, size_t *bytes);
+/* p's uniform table from the module's Location decorations and names. */
+void dv_gpu_spirv_uniforms(dacvox_gpu_program *p, const uint32_t *code, size_t bytes);
 
 #endif
