@@ -140,10 +140,8 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
  * node indices only, each node fetched again on a pop, and stack arrays forced into registers
  * were slower on the card too. The steps, the reads of the scene and the answers are the same
  * either way. */
-#if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS) || defined(DVT_SHORT_STACK)
-#ifndef DVT_NODE_IN_REGISTERS
+#if defined(DACVOX_SVDAG32) || defined(DACVOX_THESIS)
 #define DVT_NODE_IN_REGISTERS
-#endif
 #endif
 
 /* Specialisation (top of the file): DVT_DAC_MAX DAC levels at most; DVT_NO_UNIQUE when no level
@@ -191,18 +189,6 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #define DVT_MAX_INNER 20u
 #define DVT_FIT_STACK(s)
 #endif
-/* The stack's entries: one per inner level, or (DVT_SHORT_STACK=S, a benchmark switch) the
- * deepest S levels' only, so that a stack of any depth fits in shared memory; a pop to a level
- * above them fetches its node again from the root along the current position's bits
- * (dvt_refetch). The steps and answers are the same; only the reads of the scene differ. */
-#ifdef DVT_SHORT_STACK
-#if DVT_SHORT_STACK < 1
-#error "dacvox.glsl: DVT_SHORT_STACK is 1 or more"
-#endif
-#define DVT_STACK_LEVELS (DVT_U(DVT_SHORT_STACK) < DVT_MAX_INNER ? DVT_U(DVT_SHORT_STACK) : DVT_MAX_INNER)
-#else
-#define DVT_STACK_LEVELS DVT_MAX_INNER
-#endif
 /* Words per inner level in the level descriptor table (DVT_LEVEL). */
 #define DVT_LEVEL_WORDS 16u
 
@@ -219,8 +205,8 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #else
 #define DVT_STACK_WORDS 3u
 #endif
-shared uint dvt_stack[DVT_STACK_WORDS * DVT_STACK_LEVELS * DVT_GROUP_THREADS];
-#define DVT_STACK_AT(w, i) dvt_stack[((w) * DVT_STACK_LEVELS + (i)) * DVT_GROUP_THREADS + gl_LocalInvocationIndex]
+shared uint dvt_stack[DVT_STACK_WORDS * DVT_MAX_INNER * DVT_GROUP_THREADS];
+#define DVT_STACK_AT(w, i) dvt_stack[((w) * DVT_MAX_INNER + (i)) * DVT_GROUP_THREADS + gl_LocalInvocationIndex]
 #define DVT_STACK_MASK(i) DVT_STACK_AT(0u, i)
 #define DVT_STACK_A(i) DVT_STACK_AT(1u, i)
 #define DVT_STACK_B(i) DVT_STACK_AT(2u, i)
@@ -1172,23 +1158,6 @@ DVT_FN dvt_hit dvt_no_hit(void)
     return r;
 }
 
-#ifdef DVT_SHORT_STACK
-/* The inner node at depth dp on the path to the mirrored position p, from the root again. */
-DVT_FN dvt_node dvt_refetch(DVT_BUF_PARAM dvt_scene s, dvt_uvec3 p, dvt_uint mm, dvt_uint dp)
-{
-    dvt_level lv = dvt_level_get(DVT_BUF_ARG 0u);
-    dvt_node n = dvt_root(DVT_BUF_ARG lv, s);
-    for (dvt_uint k = 0u; k < dp; k++) {
-        dvt_uint b = s.levels - 1u - k;
-        dvt_uint c = (((p.x >> b) & 1u) | (((p.y >> b) & 1u) << 1) | (((p.z >> b) & 1u) << 2)) ^ mm;
-        dvt_uint v = dvt_child(DVT_BUF_ARG lv, n, c);
-        lv = dvt_level_get(DVT_BUF_ARG k + 1u);
-        n = dvt_fetch_node(DVT_BUF_ARG lv, v);
-    }
-    return n;
-}
-#endif
-
 /* The first solid cell the ray o + t * d enters with t <= t_max, front to back. With
  * occlusion_only, only r.hit and r.t are filled (no colour read).
  *
@@ -1212,17 +1181,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     dvt_node n;
     dvt_level lv;
     dvt_leaf f;
-#ifdef DVT_SHORT_STACK
-    dvt_uint w0; /* the shallowest depth the stack holds */
-#define DVT_W0 w0
-#else
-#define DVT_W0 0u
-#endif
 #ifndef DVT_SHARED_STACK
-    dvt_uint stack_mask[DVT_STACK_LEVELS];
-    dvt_uint stack_a[DVT_STACK_LEVELS];
+    dvt_uint stack_mask[DVT_MAX_INNER];
+    dvt_uint stack_a[DVT_MAX_INNER];
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
-    dvt_uint stack_b[DVT_STACK_LEVELS]; /* SVDAG32 nodes need two words */
+    dvt_uint stack_b[DVT_MAX_INNER]; /* SVDAG32 nodes need two words */
 #endif
 #endif
     DVT_CHECK_STEPS_INIT(s);
@@ -1270,17 +1233,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
     lm = (1u << s.leaf_log2) - 1u;
     lv = dvt_level_get(DVT_BUF_ARG 0u);
     n = dvt_root(DVT_BUF_ARG lv, s);
-#ifdef DVT_SHORT_STACK
-    w0 = s.inner > DVT_STACK_LEVELS ? s.inner - DVT_STACK_LEVELS : 0u;
-    if (w0 == 0u)
-#endif
-    {
-        DVT_STACK_MASK(0) = n.mask;
-        DVT_STACK_A(0) = n.a;
+    DVT_STACK_MASK(0) = n.mask;
+    DVT_STACK_A(0) = n.a;
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
-        DVT_STACK_B(0) = n.b;
+    DVT_STACK_B(0) = n.b;
 #endif
-    }
     f.lo = 0u;
     f.hi = 0u;
     f.c0 = 0u;
@@ -1354,16 +1311,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 if (h > s.leaf_log2) { /* the child is an inner node too */
                     lv = dvt_level_get(DVT_BUF_ARG dp + 1u);
                     n = dvt_fetch_node(DVT_BUF_ARG lv, v);
-#ifdef DVT_SHORT_STACK
-                    if (dp + 1u >= w0)
-#endif
-                    {
-                        DVT_STACK_MASK(dp + 1u - DVT_W0) = n.mask;
-                        DVT_STACK_A(dp + 1u - DVT_W0) = n.a;
+                    DVT_STACK_MASK(dp + 1u) = n.mask;
+                    DVT_STACK_A(dp + 1u) = n.a;
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
-                        DVT_STACK_B(dp + 1u - DVT_W0) = n.b;
+                    DVT_STACK_B(dp + 1u) = n.b;
 #endif
-                    }
                 } else {
                     f = dvt_fetch_leaf(DVT_BUF_ARG s, v);
                 }
@@ -1396,15 +1348,11 @@ DVT_FN dvt_hit dvt_trace(DVT_BUF_PARAM dvt_vec3 o, dvt_vec3 d, float t_max, dvt_
                 if (h >= s.levels) return r;
 #ifdef DVT_NODE_IN_REGISTERS
                 dp = s.levels - 1u - h; /* the node there comes back from the stack */
-#ifdef DVT_SHORT_STACK
-                if (h >= s.leaf_log2 && dp < w0) n = dvt_refetch(DVT_BUF_ARG s, p, mm, dp);
-                else
-#endif
                 if (h >= s.leaf_log2) {
-                    n.mask = DVT_STACK_MASK(dp - DVT_W0);
-                    n.a = DVT_STACK_A(dp - DVT_W0);
+                    n.mask = DVT_STACK_MASK(dp);
+                    n.a = DVT_STACK_A(dp);
 #if !defined(DACVOX_SVDAG32) && !defined(DVT_NO_UNIQUE)
-                    n.b = DVT_STACK_B(dp - DVT_W0);
+                    n.b = DVT_STACK_B(dp);
 #endif
                 }
 #endif

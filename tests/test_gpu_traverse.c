@@ -9,8 +9,7 @@
  * lookups; the per-ray stack local and in shared memory (DACVOX_SHARED_STACK: the generic shader
  * with shared levels, the baselines' generic shaders). Every blob is also traced by a shader
  * specialised for it (dacvox_blob_glsl_defines), alone, with the benchmark switch
- * DVT_NODE_IN_REGISTERS, with DACVOX_SHARED_STACK (as the CLI compiles it for hardware) and with
- * the benchmark switch DVT_SHORT_STACK (a 2-level stack, the nodes above fetched again), the
+ * DVT_NODE_IN_REGISTERS and with DACVOX_SHARED_STACK (as the CLI compiles it for hardware), the
  * baselines by shaders whose stack has exactly their inner levels (DACVOX_INNER_LEVELS), and each
  * must be an empty scene to shaders specialised for less than it uses (another leaf kind, fewer
  * DAC levels, no unique children, one inner level fewer). A later format minor's layout of a blob
@@ -32,7 +31,7 @@ int main(void) { return tu_skip("test_gpu_traverse", "built without tools/gpu (n
 #define RAYS 10000
 
 enum {
-    BLOB, BLOB_SHARED, BLOB_SPEC, BLOB_SPEC_REGS, BLOB_SPEC_STACK, BLOB_SPEC_SHORT, SVDAG32, THESIS, SVDAG32_DEPTH, THESIS_DEPTH, PROGRAMS
+    BLOB, BLOB_SHARED, BLOB_SPEC, BLOB_SPEC_REGS, BLOB_SPEC_STACK, SVDAG32, THESIS, SVDAG32_DEPTH, THESIS_DEPTH, PROGRAMS
 };
 /* the programs from BLOB_SPEC on but SVDAG32 and THESIS are set per blob (spec_program) */
 #define PER_BLOB(p) ((p) >= BLOB_SPEC && (p) != SVDAG32 && (p) != THESIS)
@@ -41,7 +40,6 @@ static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",
                                                     "blob, specialised",
                                                     "blob, specialised, node in registers",
                                                     "blob, specialised, shared-memory stack",
-                                                    "blob, specialised, 2-level shared-memory stack",
                                                     "svdag32, shared-memory stack",
                                                     "thesis DAC, shared-memory stack",
                                                     "svdag32, stack of its depth",
@@ -49,7 +47,6 @@ static const char *const PROGRAM_NAMES[PROGRAMS] = {"blob",
 static const char *const PROGRAM_DEFINES[PROGRAMS] = {
     "", "#define DACVOX_SHARED_LEVELS 1\n#define DACVOX_SHARED_STACK 1\n", NULL /* BLOB_SPEC: per blob, spec_program */,
     NULL /* BLOB_SPEC_REGS: the same + DVT_NODE_IN_REGISTERS */, NULL /* BLOB_SPEC_STACK: + DACVOX_SHARED_STACK */,
-    NULL /* BLOB_SPEC_SHORT: + DVT_SHORT_STACK 2 */,
     "#define DACVOX_SVDAG32 1\n#define DACVOX_SHARED_STACK 1\n", "#define DACVOX_THESIS 1\n#define DACVOX_SHARED_STACK 1\n",
     NULL /* SVDAG32_DEPTH: + DACVOX_INNER_LEVELS */, NULL /* THESIS_DEPTH: likewise */};
 
@@ -355,16 +352,12 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
             /* the per-ray stack in shared memory, as the CLI compiles it for hardware drivers */
             snprintf(regs, sizeof regs, "#define DACVOX_SHARED_STACK 1\n%s", spec);
             g->program[BLOB_SPEC_STACK] = spec_program(g, regs);
-            /* the benchmark switch that keeps the deepest 2 levels only, fetching the rest
-             * again from the root */
-            snprintf(regs, sizeof regs, "#define DVT_SHORT_STACK 2\n#define DACVOX_SHARED_STACK 1\n%s", spec);
-            g->program[BLOB_SPEC_SHORT] = spec_program(g, regs);
         }
         g->saw_deep_dac |= strstr(spec, "DACVOX_DAC_LEVELS 1\n") == NULL;
         g->saw_dac2 |= strstr(spec, "DACVOX_DAC_LEVELS 2\n") != NULL; /* its own straight reader */
         g->saw_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 1\n") != NULL;
         g->saw_no_unique |= strstr(spec, "DACVOX_UNIQUE_CHILDREN 0\n") != NULL;
-        for (p = BLOB; p <= BLOB_SPEC_SHORT; p++) {
+        for (p = BLOB; p <= BLOB_SPEC_STACK; p++) {
             if (p == BLOB_SHARED && li > 1) continue; /* the descriptor source is layout-independent */
             memset(&t, 0, sizeof t);
             t.scene = name;
