@@ -8,6 +8,9 @@
 #   b.csv         the same on the default, --read-cost 1 and --read-cost 8 blobs of those models
 #   c.csv         ours and SVDAG32 on sphere 1024 and terrain 2048 (no thesis DAC)
 #   d.csv         ours on their --read-cost 8 and 64 blobs (B/), against c.csv's default blobs
+#   e.csv         ours on the thesis models' --read-cost 8 blobs (no unique children) against the
+#                 local stack (variant): the 4-level models were 0.79x-0.84x their default blobs
+#                 with the shared stack (H200, eleventh session), the 6-level ones 1.13x-1.32x
 #   q.csv         with QUICK=1 only: ours, generic (variant), SVDAG32 and thesis, thesis models
 cd "$(dirname "$0")"
 for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
@@ -45,4 +48,6 @@ while read -r name where defs; do
 done < variants.txt
 timeout ${LIMIT_C:-120} ./dacvox bench gen:sphere:1024 gen:terrain:2048 $B --frames 8 --csv $R/c.csv 2>&1 | q; save
 timeout ${LIMIT_D:-60} ./dacvox bench B/*.dacvox $B --frames 8 --no-baseline --csv $R/d.csv 2>&1 | q; save
+timeout ${LIMIT_E:-60} ./dacvox bench R/*_p.dacvox $B --frames 5 --no-baseline --variant DACVOX_SHARED_STACK=0 \
+  --csv $R/e.csv 2>&1 | q; save
 ls $R

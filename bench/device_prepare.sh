@@ -2,9 +2,10 @@
 # Fills .devbench/ (git-ignored) for one call of the device tool (../.library/device): a
 # Release CLI with its libpng/libz, the 13 thesis models from ../shared/corpus/thesis, each also
 # as a default, a --read-cost 1 and a --read-cost 8 blob, the deep scenes (sphere 1024, terrain
-# 2048) in B/ as --read-cost 8 and 64 blobs, vk_shader_stats and the SPIR-V of every switch that
-# bench/device_ab.sh times. Then, on the card (carry .gl and .devbench):
-#   cd .devbench && bash device_ab.sh
+# 2048) in B/ as default, --read-cost 8 and 64 blobs, vk_shader_stats and the SPIR-V of every
+# switch that bench/device_ab.sh times, and in spv/ the OpenGL SPIR-V of bench/device_spirv_ab.sh's
+# programs. Then, on the card (carry .gl and .devbench):
+#   cd .devbench && bash device_ab.sh        (or: bash device_spirv_ab.sh)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 d=$root/.devbench
@@ -27,10 +28,20 @@ for m in "$d"/T/*.vox; do
   "$d/dacvox" convert "$m" "$d/R/${b}_1.dacvox" --read-cost 1 >/dev/null
 done
 mkdir -p "$d/B"
-for rc in 8 64; do
-  "$d/dacvox" convert gen:sphere:1024 "$d/B/sphere1024_$rc.dacvox" --read-cost $rc >/dev/null
-  "$d/dacvox" convert gen:terrain:2048 "$d/B/terrain2048_$rc.dacvox" --read-cost $rc >/dev/null
+for rc in d 8 64; do
+  opt=(); [ $rc = d ] || opt=(--read-cost $rc)
+  "$d/dacvox" convert gen:sphere:1024 "$d/B/sphere1024_$rc.dacvox" "${opt[@]}" >/dev/null
+  "$d/dacvox" convert gen:terrain:2048 "$d/B/terrain2048_$rc.dacvox" "${opt[@]}" >/dev/null
 done
+# The OpenGL SPIR-V of every program bench/device_spirv_ab.sh makes: its benches run once here
+# (any GL; tiny frames) to collect their sources, which glslang compiles (bench/gl_spirv.sh).
+rm -rf "$d/spv"; mkdir -p "$d/spv"
+(cd "$d" && export DACVOX_GPU_SPIRV_DIR="$d/spv" MESA_SHADER_CACHE_DIR="$root/build-rel/mesa-cache" &&
+  S="--gpu --cpu none --size 64x48 --warmup 0 --paths orbit --rays primary --frames 1" &&
+  ./dacvox bench T/*.vox $S && ./dacvox bench R/*_p.dacvox $S && ./dacvox bench B/*_d.dacvox $S &&
+  ./dacvox bench B/*.dacvox $S --no-baseline --variant DVT_NODE_IN_REGISTERS) >/dev/null 2>&1
+"$root/bench/gl_spirv.sh" "$d/spv"
+cp "$root/bench/device_spirv_ab.sh" "$d/"
 cc -std=c99 -O2 -Wall -o "$d/vk_shader_stats" "$root/bench/vk_shader_stats.c" -lvulkan
 rm -rf "$d/vk"
 "$root/bench/vk_shader_stats.sh" "$d/vk" $(awk '$1 !~ /^#/ && NF == 3 && $2 != "bench" {print $1 "=" $3}' "$root/bench/device_variants.txt") >/dev/null
