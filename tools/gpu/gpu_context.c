@@ -99,7 +99,7 @@ static void load_spirv(dv_gl *gl, dv_gpu_proc (*get)(const char *), GLint major,
 {
     PFNGLGETSTRINGIPROC get_string_i = (PFNGLGETSTRINGIPROC)get("glGetStringi");
     GLint n = 0, i;
-    int have = major > 4 || (major == 4 && minor >= 6);
+    int have = major > 4 || minor >= 6; /* major >= 4 here */
     if (!have && get_string_i) {
         gl->GetIntegerv(GL_NUM_EXTENSIONS, &n);
         for (i = 0; i < n && !have; i++) {
@@ -109,8 +109,8 @@ static void load_spirv(dv_gl *gl, dv_gpu_proc (*get)(const char *), GLint major,
     }
     if (!have) return;
     gl->ShaderBinary = (PFNGLSHADERBINARYPROC)get("glShaderBinary");
-    gl->SpecializeShader = (PFNGLSPECIALIZESHADERPROC)get(major > 4 || minor >= 6 ? "glSpecializeShader"
-                                                                                  : "glSpecializeShaderARB");
+    gl->SpecializeShader =
+        (PFNGLSPECIALIZESHADERPROC)get(major > 4 || minor >= 6 ? "glSpecializeShader" : "glSpecializeShaderARB");
     if (!gl->ShaderBinary || !gl->SpecializeShader) gl->ShaderBinary = NULL, gl->SpecializeShader = NULL;
 }
 

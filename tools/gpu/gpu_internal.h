@@ -66,7 +66,8 @@ struct dacvox_gpu {
 };
 
 /* A uniform's location as a SPIR-V module declares it (OpName, OpDecorate Location): drivers
- * need not keep names for SPIR-V programs (Mesa does not), so lookups go through this table. */
+ * need not keep names for SPIR-V programs (Mesa does not), so lookups go through this table.
+ * Up to 32 uniforms with names of up to 31 characters; others are not found by name. */
 #define DV_GPU_SPIRV_UNIFORMS 32
 typedef struct {
     char name[32];
