@@ -41,20 +41,26 @@ static dacvox_status build_failure(dacvox_gpu *gpu, GLuint id, int is_program, c
     return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "%s failed: %s", what, line[0] ? line : "(no log)");
 }
 
-/* DIR/program-N.SUFFIX holding parts[0..count) one after the other; removed again when a write
- * fails, so that no half file stays. */
+void dv_gpu_write_file(const char *path, const void *const *parts, const size_t *sizes, size_t count)
+{
+    FILE *f = fopen(path, "wb");
+    size_t i;
+    int ok = 1;
+    if (!f) return;
+    for (i = 0; i < count && ok; i++) {
+        size_t n = sizes ? sizes[i] : strlen((const char *)parts[i]);
+        ok = fwrite(parts[i], 1, n, f) == n;
+    }
+    if (fclose(f) != 0 || !ok) remove(path);
+}
+
+/* DIR/program-N.SUFFIX holding parts[0..count) one after the other (sizes as for dv_gpu_write_file). */
 static void dump_file(const char *dir, unsigned n, const char *suffix, const void *const *parts, const size_t *sizes,
                       size_t count)
 {
     char path[4096];
-    FILE *f;
-    size_t i;
-    int ok = 1;
     if ((size_t)snprintf(path, sizeof path, "%s/program-%u.%s", dir, n, suffix) >= sizeof path) return;
-    f = fopen(path, "wb");
-    if (!f) return;
-    for (i = 0; i < count && ok; i++) ok = fwrite(parts[i], 1, sizes[i], f) == sizes[i];
-    if (fclose(f) != 0 || !ok) remove(path);
+    dv_gpu_write_file(path, parts, sizes, count);
 }
 
 /* With DACVOX_GPU_DUMP_DIR set (a developer's switch, like DACVOX_GPU_PLATFORM), every program a
@@ -65,15 +71,9 @@ static void dump_file(const char *dir, unsigned n, const char *suffix, const voi
 static void dump_program(dacvox_gpu *gpu, const char *dir, GLuint prog, const char *const *sources, size_t count)
 {
     dv_gl *gl = &gpu->gl;
-    const void *parts[64];
-    size_t sizes[64], i;
     GLint len = 0;
     gpu->programs_dumped++;
-    for (i = 0; i < count; i++) { /* count <= 64: checked by dacvox_gpu_program_create */
-        parts[i] = sources[i];
-        sizes[i] = strlen(sources[i]);
-    }
-    dump_file(dir, gpu->programs_dumped, "glsl", parts, sizes, count);
+    dump_file(dir, gpu->programs_dumped, "glsl", (const void *const *)sources, NULL, count);
     gl->GetProgramiv(prog, GL_PROGRAM_BINARY_LENGTH, &len);
     if (len > 0) {
         void *bin = malloc((size_t)len);

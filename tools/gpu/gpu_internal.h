@@ -98,6 +98,11 @@ dacvox_status dv_gpu_error(dacvox_error *err, dacvox_status status, const char *
 /* The pending GL error as a status (OUT_OF_MEMORY or INTERNAL), with what failed. */
 dacvox_status dv_gpu_check(dacvox_gpu *gpu, const char *what, dacvox_error *err);
 
+/* parts[0..count) one after the other into path, sizes[i] bytes each (sizes NULL: parts are
+ * NUL-terminated strings, written without the NUL); a file that cannot be written whole is removed
+ * again, so that no half file stays (the dumps of DACVOX_GPU_DUMP_DIR and DACVOX_GPU_SPIRV_DIR). */
+void dv_gpu_write_file(const char *path, const void *const *parts, const size_t *sizes, size_t count);
+
 /* gpu_spirv.c (DACVOX_GPU_SPIRV_DIR): 1 with DIR/KEY.spv's module in *code (malloc'd, *bytes
  * long) for these sources; 0 when there is none, after writing them to DIR/KEY.comp. */
 int dv_gpu_spirv_find(const char *dir, const char *const *sources, size_t count, uint32_t **code, size_t *bytes);

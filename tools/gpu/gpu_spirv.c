@@ -35,19 +35,15 @@ static int key_path(char *path, size_t size, const char *dir, const char *key, c
     return (size_t)snprintf(path, size, "%s/%s.%s", dir, key, suffix) < size;
 }
 
-/* The sources into DIR/KEY.comp, unless there already; a half-written file is removed. */
+/* The sources into DIR/KEY.comp, unless there already. */
 static void write_sources(const char *path, const char *const *sources, size_t count)
 {
     FILE *f = fopen(path, "rb");
-    size_t i;
-    int ok = 1;
     if (f) {
         fclose(f);
         return;
     }
-    if (!(f = fopen(path, "wb"))) return;
-    for (i = 0; i < count && ok; i++) ok = fputs(sources[i], f) >= 0;
-    if (fclose(f) != 0 || !ok) remove(path);
+    dv_gpu_write_file(path, (const void *const *)sources, NULL, count);
 }
 
 int dv_gpu_spirv_find(const char *dir, const char *const *sources, size_t count, uint32_t **code, size_t *bytes)
