@@ -12,12 +12,7 @@
 #                 local stack (variant): the 4-level models were 0.79x-0.84x their default blobs
 #                 with the shared stack (H200, eleventh session), the 6-level ones 1.13x-1.32x
 #   q.csv         with QUICK=1 only: ours, generic (variant), SVDAG32 and thesis, thesis models
-cd "$(dirname "$0")"
-for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
-export LD_LIBRARY_PATH=$PWD/lib MESA_SHADER_CACHE_DIR=/tmp/mc
-R=/tmp/res; rm -rf $R; mkdir -p $R
-save() { (cd $R && tar czf "$OUT/r.tgz" .); }
-nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv > $R/card.txt 2>&1; cat $R/card.txt
+. "$(dirname "$0")/device_setup.sh"
 vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err; }
 vk || { export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json; vk; }
 cat $R/vk.err; grep -i "regist\|spill\|local\|instr" $R/vk.tsv | head -40; save

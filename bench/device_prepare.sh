@@ -17,7 +17,7 @@ cmake -S "$root" -B "$root/build-rel" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDACV
   -DDACVOX_BUILD_EXAMPLES=OFF -DDACVOX_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$root/build-rel" >/dev/null
 mkdir -p "$d/lib" "$d/T" "$d/R"
-cp "$root/build-rel/tools/cli/dacvox" "$root/bench/device_ab.sh" "$d/"
+cp "$root/build-rel/tools/cli/dacvox" "$root/bench/device_ab.sh" "$root/bench/device_setup.sh" "$d/"
 cp "$root/bench/device_variants.txt" "$d/variants.txt"
 cp -L /lib/x86_64-linux-gnu/libpng16.so.16 /lib/x86_64-linux-gnu/libz.so.1 "$d/lib/"
 cp "$root/../shared/corpus/thesis/"*.vox "$d/T/"

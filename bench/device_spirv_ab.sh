@@ -7,12 +7,7 @@
 #   T: thesis models, ours, SVDAG32, thesis     D: sphere 1024, terrain 2048 (default blobs)
 #   B: the deep blobs, ours against DVT_NODE_IN_REGISTERS   R: thesis models, --read-cost 8
 # BUDGET (seconds, default 330): no bench starts after it.
-cd "$(dirname "$0")"
-for f in ../.gl/*.deb; do dpkg -x "$f" /; done; ldconfig
-export LD_LIBRARY_PATH=$PWD/lib MESA_SHADER_CACHE_DIR=/tmp/mc
-R=/tmp/res; rm -rf $R; mkdir -p $R
-save() { (cd $R && tar czf "$OUT/r.tgz" .); }
-nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv > $R/card.txt 2>&1; cat $R/card.txt
+. "$(dirname "$0")/device_setup.sh"
 B="--gpu --cpu none --size 1920x1080 --warmup 3 --paths orbit --rays primary --frames 5"
 S=$PWD/spv
 run() { # NAME SPIRV(0/1) ARGS...
