@@ -111,6 +111,28 @@
 #define DVT_ABS(x) abs(x)
 #define DVT_INF uintBitsToFloat(0x7F800000u)
 #define DVT_STEP()
+/* EXPERIMENT (NVIDIA's GLSL compiler options, to time side by side) */
+#ifdef DVT_NV_UNROLL_ALL
+#pragma optionNV(unroll all)
+#endif
+#ifdef DVT_NV_UNROLL_NONE
+#pragma optionNV(unroll none)
+#endif
+#ifdef DVT_NV_IFCVT_ALL
+#pragma optionNV(ifcvt all)
+#endif
+#ifdef DVT_NV_IFCVT_NONE
+#pragma optionNV(ifcvt none)
+#endif
+#ifdef DVT_NV_STRICT
+#pragma optionNV(strict on)
+#endif
+#ifdef DVT_NV_FASTMATH
+#pragma optionNV(fastmath on)
+#endif
+#ifdef DVT_NV_INLINE_NONE
+#pragma optionNV(inline none)
+#endif
 #ifndef DACVOX_CUSTOM_READ
 #ifndef DACVOX_BUFFER
 #error "dacvox.glsl: #define DACVOX_BUFFER as the engine's uint[] holding the blob, or DACVOX_CUSTOM_READ with your own uint dacvox_read_u32(uint word)"

@@ -226,7 +226,8 @@ static dacvox_status program_for(cli_gpu *g, cli_structure which, const char *sp
                           : which == CLI_THESIS  ? "#define DACVOX_THESIS 1\n"
                           : which == CLI_VARIANT ? g->variant
                                                  : g->defines;
-    const char *sources[5];
+    const char *sources[6];
+    const char *exp_all = getenv("DVT_EXP_ALL_DEFINES"); /* EXPERIMENT: lines for every structure */
     dacvox_status st;
     if (g->program[which] && !strcmp(g->spec[which], spec)) return DACVOX_OK;
     dacvox_gpu_program_destroy(g->program[which]);
@@ -234,10 +235,11 @@ static dacvox_status program_for(cli_gpu *g, cli_structure which, const char *sp
     g->spec[which][0] = '\0';
     sources[0] = SHADER_HEAD;
     sources[1] = defines;
-    sources[2] = spec;
-    sources[3] = dacvox_gpu_glsl_source();
-    sources[4] = SHADER_MAIN;
-    st = dacvox_gpu_program_create(g->gpu, sources, 5, &g->program[which], NULL, 0, err);
+    sources[2] = exp_all ? exp_all : "";
+    sources[3] = spec;
+    sources[4] = dacvox_gpu_glsl_source();
+    sources[5] = SHADER_MAIN;
+    st = dacvox_gpu_program_create(g->gpu, sources, 6, &g->program[which], NULL, 0, err);
     if (st == DACVOX_OK) strcpy(g->spec[which], spec);
     return st;
 }
