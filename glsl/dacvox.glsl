@@ -227,8 +227,13 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #else
 #define DVT_STACK_WORDS 3u
 #endif
-shared uint dvt_stack[DVT_STACK_WORDS * DVT_MAX_INNER * DVT_GROUP_THREADS];
-#define DVT_STACK_AT(w, i) dvt_stack[((w) * DVT_MAX_INNER + (i)) * DVT_GROUP_THREADS + gl_LocalInvocationIndex]
+#ifdef DVT_EXP_STACK_LEVELS /* EXPERIMENT: the shared array sized for more levels than used */
+#define DVT_STACK_LEVELS DVT_U(DVT_EXP_STACK_LEVELS)
+#else
+#define DVT_STACK_LEVELS DVT_MAX_INNER
+#endif
+shared uint dvt_stack[DVT_STACK_WORDS * DVT_STACK_LEVELS * DVT_GROUP_THREADS];
+#define DVT_STACK_AT(w, i) dvt_stack[((w) * DVT_STACK_LEVELS + (i)) * DVT_GROUP_THREADS + gl_LocalInvocationIndex]
 #define DVT_STACK_MASK(i) DVT_STACK_AT(0u, i)
 #define DVT_STACK_A(i) DVT_STACK_AT(1u, i)
 #define DVT_STACK_B(i) DVT_STACK_AT(2u, i)
