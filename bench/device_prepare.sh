@@ -41,7 +41,7 @@ rm -rf "$d/spv"; mkdir -p "$d/spv"
   ./dacvox bench T/*.vox $S && ./dacvox bench R/*_p.dacvox $S && ./dacvox bench B/*_d.dacvox $S &&
   ./dacvox bench B/*.dacvox $S --no-baseline --variant DVT_NODE_IN_REGISTERS) >/dev/null 2>&1
 "$root/bench/gl_spirv.sh" "$d/spv"
-cp "$root/bench/device_spirv_ab.sh" "$root/bench/device_nv_pragmas.sh" "$root/bench/device_exp2.sh" "$d/"
+cp "$root/bench/device_spirv_ab.sh" "$d/"
 cc -std=c99 -O2 -Wall -o "$d/vk_shader_stats" "$root/bench/vk_shader_stats.c" -lvulkan
 rm -rf "$d/vk"
 "$root/bench/vk_shader_stats.sh" "$d/vk" $(awk '$1 !~ /^#/ && NF == 3 && $2 != "bench" {print $1 "=" $3}' "$root/bench/device_variants.txt") >/dev/null

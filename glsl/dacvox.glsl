@@ -111,28 +111,6 @@
 #define DVT_ABS(x) abs(x)
 #define DVT_INF uintBitsToFloat(0x7F800000u)
 #define DVT_STEP()
-/* EXPERIMENT (NVIDIA's GLSL compiler options, to time side by side) */
-#ifdef DVT_NV_UNROLL_ALL
-#pragma optionNV(unroll all)
-#endif
-#ifdef DVT_NV_UNROLL_NONE
-#pragma optionNV(unroll none)
-#endif
-#ifdef DVT_NV_IFCVT_ALL
-#pragma optionNV(ifcvt all)
-#endif
-#ifdef DVT_NV_IFCVT_NONE
-#pragma optionNV(ifcvt none)
-#endif
-#ifdef DVT_NV_STRICT
-#pragma optionNV(strict on)
-#endif
-#ifdef DVT_NV_FASTMATH
-#pragma optionNV(fastmath on)
-#endif
-#ifdef DVT_NV_INLINE_NONE
-#pragma optionNV(inline none)
-#endif
 #ifndef DACVOX_CUSTOM_READ
 #ifndef DACVOX_BUFFER
 #error "dacvox.glsl: #define DACVOX_BUFFER as the engine's uint[] holding the blob, or DACVOX_CUSTOM_READ with your own uint dacvox_read_u32(uint word)"
@@ -227,13 +205,8 @@ uint dacvox_read_u32(uint word) { return word < uint(DACVOX_BUFFER.length()) ? D
 #else
 #define DVT_STACK_WORDS 3u
 #endif
-#ifdef DVT_EXP_STACK_LEVELS /* EXPERIMENT: the shared array sized for more levels than used */
-#define DVT_STACK_LEVELS DVT_U(DVT_EXP_STACK_LEVELS)
-#else
-#define DVT_STACK_LEVELS DVT_MAX_INNER
-#endif
-shared uint dvt_stack[DVT_STACK_WORDS * DVT_STACK_LEVELS * DVT_GROUP_THREADS];
-#define DVT_STACK_AT(w, i) dvt_stack[((w) * DVT_STACK_LEVELS + (i)) * DVT_GROUP_THREADS + gl_LocalInvocationIndex]
+shared uint dvt_stack[DVT_STACK_WORDS * DVT_MAX_INNER * DVT_GROUP_THREADS];
+#define DVT_STACK_AT(w, i) dvt_stack[((w) * DVT_MAX_INNER + (i)) * DVT_GROUP_THREADS + gl_LocalInvocationIndex]
 #define DVT_STACK_MASK(i) DVT_STACK_AT(0u, i)
 #define DVT_STACK_A(i) DVT_STACK_AT(1u, i)
 #define DVT_STACK_B(i) DVT_STACK_AT(2u, i)

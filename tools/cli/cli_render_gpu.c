@@ -216,12 +216,6 @@ dacvox_status cli_gpu_set_variant(cli_gpu *g, const char *defines, int generic, 
 
 const char *cli_gpu_specialization(const cli_gpu *g, cli_structure which) { return g->spec[which]; }
 
-static unsigned exp_group(int y)
-{
-    const char *v = getenv(y ? "DVT_EXP_GROUP_H" : "DVT_EXP_GROUP_W");
-    return v ? (unsigned)atoi(v) : CLI_GPU_GROUP;
-}
-
 /* Our blob's program gets the caller's switches (e.g. --define DACVOX_SHARED_LEVELS copies the
  * per-level descriptors into shared memory per work group, which ran 1.3x to 2.4x slower on an
  * H200 than reading them from the blob: docs/PERFORMANCE.md) and spec, the blob's specialisation
@@ -232,23 +226,18 @@ static dacvox_status program_for(cli_gpu *g, cli_structure which, const char *sp
                           : which == CLI_THESIS  ? "#define DACVOX_THESIS 1\n"
                           : which == CLI_VARIANT ? g->variant
                                                  : g->defines;
-    const char *sources[6];
-    const char *exp_all = getenv("DVT_EXP_ALL_DEFINES"); /* EXPERIMENT: lines for every structure */
+    const char *sources[5];
     dacvox_status st;
     if (g->program[which] && !strcmp(g->spec[which], spec)) return DACVOX_OK;
     dacvox_gpu_program_destroy(g->program[which]);
     g->program[which] = NULL;
     g->spec[which][0] = '\0';
-    static char head[2048]; /* EXPERIMENT: DVT_EXP_GROUP_W / _H, the work group's shape */
-    snprintf(head, sizeof head, "%.13s\nlayout(local_size_x = %u, local_size_y = %u) in;\n%s", SHADER_HEAD,
-             exp_group(0), exp_group(1), strstr(SHADER_HEAD, "layout(std430"));
-    sources[0] = head;
+    sources[0] = SHADER_HEAD;
     sources[1] = defines;
-    sources[2] = exp_all ? exp_all : "";
-    sources[3] = spec;
-    sources[4] = dacvox_gpu_glsl_source();
-    sources[5] = SHADER_MAIN;
-    st = dacvox_gpu_program_create(g->gpu, sources, 6, &g->program[which], NULL, 0, err);
+    sources[2] = spec;
+    sources[3] = dacvox_gpu_glsl_source();
+    sources[4] = SHADER_MAIN;
+    st = dacvox_gpu_program_create(g->gpu, sources, 5, &g->program[which], NULL, 0, err);
     if (st == DACVOX_OK) strcpy(g->spec[which], spec);
     return st;
 }
@@ -378,8 +367,8 @@ dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_r
     bind[1] = g->image;
     bind[2] = g->palette[g->which];
     if (times) t0 = cli_now();
-    st = dacvox_gpu_dispatch(g->program[g->which], bind, 3, (f.width + exp_group(0) - 1) / exp_group(0),
-                             (f.height + exp_group(1) - 1) / exp_group(1), 1, times ? &times->timer : NULL, err);
+    st = dacvox_gpu_dispatch(g->program[g->which], bind, 3, (f.width + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP,
+                             (f.height + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP, 1, times ? &times->timer : NULL, err);
     if (st != DACVOX_OK) return st;
     if (times) {
         /* Reading one word waits for the dispatch: the wall clock then covers all its work. */
