@@ -1,5 +1,5 @@
 /* glsl/dacvox.glsl's C copy compiled by nvcc: one kernel tracing a camera frame's primary rays,
- * one invocation per pixel in 8 x 8 blocks like the CLI's render shader. Built once per
+ * one invocation per pixel in 8 x 4 blocks like the CLI's render shader. Built once per
  * structure by bench/cuda_trace.sh (the include guard allows one per file):
  *   -DCT_NAME=ours    + the blob's specialisation (cuda_trace_prep's ours.defines)
  *   -DCT_NAME=svdag32 -DDACVOX_SVDAG32 + its depth
@@ -66,7 +66,7 @@ extern "C" void CT_CAT(ct_launch_, CT_NAME)(const uint32_t *words, const uint32_
                                             uint32_t width, uint32_t height, uint32_t *out)
 {
     ct_frame f;
-    dim3 block(8, 8), grid((width + 7) / 8, (height + 7) / 8);
+    dim3 block(8, 4), grid((width + 7) / 8, (height + 3) / 4);
     for (int i = 0; i < 12; i++) f.v[i] = frame[i];
     CT_CAT(ct_trace_, CT_NAME)<<<grid, block>>>(words, level, f, width, height, out);
 }

@@ -9,8 +9,9 @@
 #   c.csv         ours and SVDAG32 on sphere 1024 and terrain 2048 (no thesis DAC)
 #   d.csv         ours on their --read-cost 8 and 64 blobs (B/), against c.csv's default blobs
 #   e.csv         ours on the thesis models' --read-cost 8 blobs (no unique children) against the
-#                 local stack (variant): the 4-level models were 0.79x-0.84x their default blobs
-#                 with the shared stack (H200, eleventh session), the 6-level ones 1.13x-1.32x
+#                 shared stack (variant), in the default 8 x 4 work groups
+#   f.csv         the thesis models and the deep scenes in 8 x 8 work groups (--group 8x8), the
+#                 shape before the twelfth session, against a.csv's and c.csv's 8 x 4
 #   q.csv         with QUICK=1 only: ours, generic (variant), SVDAG32 and thesis, thesis models
 . "$(dirname "$0")/device_setup.sh"
 vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err; }
@@ -43,6 +44,8 @@ while read -r name where defs; do
 done < variants.txt
 timeout ${LIMIT_C:-120} ./dacvox bench gen:sphere:1024 gen:terrain:2048 $B --frames 8 --csv $R/c.csv 2>&1 | q; save
 timeout ${LIMIT_D:-60} ./dacvox bench B/*.dacvox $B --frames 8 --no-baseline --csv $R/d.csv 2>&1 | q; save
-timeout ${LIMIT_E:-60} ./dacvox bench R/*_p.dacvox $B --frames 5 --no-baseline --variant DACVOX_SHARED_STACK=0 \
+timeout ${LIMIT_E:-60} ./dacvox bench R/*_p.dacvox $B --frames 5 --no-baseline --variant DACVOX_SHARED_STACK=1 \
   --csv $R/e.csv 2>&1 | q; save
+timeout ${LIMIT_F:-90} ./dacvox bench T/*.vox gen:sphere:1024 gen:terrain:2048 $B --frames 5 --group 8x8 \
+  --csv $R/f.csv 2>&1 | q; save
 ls $R

@@ -20,7 +20,7 @@ build() { # NAME "DEFINES-TEXT"
   {
     cat <<'HEAD'
 #version 450
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 8, local_size_y = 4) in;
 layout(std430, set = 0, binding = 0) readonly buffer Scene { uint words[]; } scene;
 layout(std430, set = 0, binding = 1) writeonly buffer Image { uint pixels[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Palette { uint palette[]; };

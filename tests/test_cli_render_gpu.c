@@ -4,9 +4,9 @@
  * switch lines it builds, our blob's shader with checked mode and shared levels (same images),
  * a step cap of 1 (every ray misses: the switches reach the shader) and a switch that breaks
  * the compile (an error, not a crash). Then the structures' buffers kept side by side
- * (cli_gpu_select), our blob's shader specialised per blob (with the shared-memory stack up to
- * 7 inner levels, unless the caller's DACVOX_SHARED_STACK 0 says otherwise) and generic, and
- * bench --gpu taking turns between them, with --define and --variant.
+ * (cli_gpu_select), our blob's shader specialised per blob and generic, work groups of other
+ * shapes (cli_gpu_set_group, --group), and bench --gpu taking turns between them, with --define
+ * and --variant, failing when a variant's hits differ from ours.
  * Skips (77) when no GL 4.3 context can be made (or the CLI was built without tools/gpu), after
  * the define checks. */
 #include "harness.h"
@@ -132,8 +132,7 @@ static void compare_scene(cli_gpu *gpu, const char *spec)
 /* Our blob's shader is compiled for each blob's specialisation at its upload, again when the
  * next blob needs another (a deeper DAC, another leaf kind, more levels), and never with
  * generic: every blob renders what the CPU renders, and cli_gpu_specialization names what the
- * shader was compiled for, with the shared-memory stack up to 7 inner levels (the fourth scene
- * has 8). */
+ * shader was compiled for (the specialisation's lines only: no stack switch). */
 static int cli_status(int argc, const char **args);
 
 static void check_specialization(void)
@@ -141,13 +140,12 @@ static void check_specialization(void)
     /* the last: gen:shell:300's 8 inner levels again, without unique children (2-word stack) */
     static const char *const specs[5] = {"gen:menger:3", "gen:sphere:64", "gen:menger:3", "gen:shell:300",
                                          "shell300_plain.dacvox"};
-    static const int shared_stack[5] = {1, 1, 1, 0, 1};
     const char *convert[7] = {"dacvox", "convert", "gen:shell:300", NULL, "--read-cost", "64", NULL};
     char plain[512];
     cli_scene s[5];
     cli_scene_request req;
     cli_ctx ctx = quiet();
-    char want[5][DACVOX_GLSL_DEFINES_SIZE + 32];
+    char want[5][DACVOX_GLSL_DEFINES_SIZE];
     int k, generic, round;
     snprintf(plain, sizeof plain, "%s", tu_tmp_path(specs[4]));
     convert[3] = plain;
@@ -161,9 +159,7 @@ static void check_specialization(void)
             return;
         }
         CHECK_STATUS(dacvox_blob_glsl_defines(s[k].words, s[k].num_words, want[k], sizeof want[k], NULL), DACVOX_OK);
-        CHECK((s[k].words[DV_BLOB_HDR_INNER_LEVELS] <= 7) == (k < 3));
         CHECK((strstr(want[k], "#define DACVOX_UNIQUE_CHILDREN 0\n") != NULL) == (k == 4));
-        if (shared_stack[k]) strcat(want[k], "#define DACVOX_SHARED_STACK 1\n");
     }
     /* five different specialisations, else the recompiles are not exercised */
     for (k = 0; k < 5; k++)
@@ -186,16 +182,16 @@ static void check_specialization(void)
     }
     printf("our blob's shader specialised per blob (five in turn) and generic: the CPU's images\n");
     {
-        /* the caller's switches decide: DACVOX_SHARED_STACK 0 keeps the local stack */
+        /* the stack in shared memory when the caller asks for it: in the switches, not the
+         * specialisation */
         cli_gpu *gpu = NULL;
         dacvox_error e;
-        char local[sizeof want[0]];
-        strcpy(local, want[0]);
-        local[strlen(local) - strlen("#define DACVOX_SHARED_STACK 1\n")] = '\0';
-        if (cli_gpu_open(&gpu, "#define DACVOX_SHARED_STACK 0\n", 0, &e) == DACVOX_OK) {
-            compare(gpu, &s[0], CLI_OURS, 50.0, 0);
-            CHECK_MSG(!strcmp(cli_gpu_specialization(gpu, CLI_OURS), local), "SHARED_STACK 0: shader for '%s'",
-                      cli_gpu_specialization(gpu, CLI_OURS));
+        if (cli_gpu_open(&gpu, "#define DACVOX_SHARED_STACK 1\n", 0, &e) == DACVOX_OK) {
+            for (k = 0; k < 5; k += 3) {
+                compare(gpu, &s[k], CLI_OURS, 50.0, 1);
+                CHECK_MSG(!strcmp(cli_gpu_specialization(gpu, CLI_OURS), want[k]), "SHARED_STACK 1: shader for '%s'",
+                          cli_gpu_specialization(gpu, CLI_OURS));
+            }
             cli_gpu_close(gpu);
         } else {
             CHECK_MSG(0, "cli_gpu_open: %s", e.message);
@@ -250,7 +246,7 @@ static void check_select(void)
         }
     for (k = 0; k < 2; k++) {
         view(&s[k], 30.0, &cam[k]);
-        CHECK_STATUS(cli_render_gpu(&s[k], which[k], NULL, 0, &cam[k], NULL, alone[k], NULL), DACVOX_OK);
+        CHECK_STATUS(cli_render_gpu(&s[k], which[k], NULL, 0, NULL, &cam[k], NULL, alone[k], NULL), DACVOX_OK);
     }
     CHECK(memcmp(alone[0], alone[1], sizeof alone[0]) != 0); /* else the test proves nothing */
     CHECK_STATUS(cli_gpu_open(&gpu, NULL, 0, NULL), DACVOX_OK);
@@ -343,19 +339,27 @@ static int cli_status(int argc, const char **args)
 }
 
 /* Runs bench with args, args[json_at] set to a temporary JSON file called name; the run must
- * succeed. Returns the JSON text (free it), NULL when there is none. */
-static char *bench_json(int argc, const char **args, int json_at, const char *name)
+ * end with status rc. Returns the JSON text (free it), NULL when there is none. */
+static char *bench_json_rc(int argc, const char **args, int json_at, const char *name, int rc)
 {
     static char json[512];
     char *text;
     size_t size = 0;
+    int got;
     snprintf(json, sizeof json, "%s", tu_tmp_path(name));
     args[json_at] = json;
-    CHECK(cli_status(argc, args) == 0);
+    got = cli_status(argc, args);
+    CHECK_MSG(got == rc, "bench %s: status %d, not %d", name, got, rc);
     text = (char *)tu_read_file(json, &size);
     CHECK(text != NULL);
     if (text) text[size] = '\0'; /* tu_read_file leaves room for it */
     return text;
+}
+
+/* bench_json_rc for a run that must succeed */
+static char *bench_json(int argc, const char **args, int json_at, const char *name)
+{
+    return bench_json_rc(argc, args, json_at, name, 0);
 }
 
 /* Occurrences of needle in text. */
@@ -458,14 +462,15 @@ static const char *json_row(const char *text, const char *structure)
 
 /* bench --gpu --variant: a fourth row per path, our blob in a shader with the variant's switches
  * only (a 1-step cap: every ray misses there, while ours, with --define's generous cap, hits),
- * traced in turns; ours' row carries ours / variant; the JSON records both switch sets. */
+ * traced in turns; ours' row carries ours / variant; the JSON records both switch sets. The
+ * variant's hits are not ours, so bench writes its outputs and fails (status 1). */
 static void check_bench_variant(void)
 {
     const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "2", "--warmup", "1",
                           "--warmup-seconds", "0", "--paths", "orbit", "--rays", "primary", "--cpu", "none",
                           "--no-baseline", "--define", "DACVOX_MAX_STEPS=100000u", "--variant", "DACVOX_BOUNDS_CHECK",
                           "--variant", "DACVOX_MAX_STEPS=1u", "--json", NULL, "--gpu"};
-    char *text = bench_json(27, args, 25, "bench_variant.json");
+    char *text = bench_json_rc(27, args, 25, "bench_variant.json", 1);
     if (text) {
         const char *p;
         double ours_hits, ours_mrays, ours_ratio, var_hits, var_mrays;
@@ -490,6 +495,93 @@ static void check_bench_variant(void)
                   "ours/var %g against %g / %g", ours_ratio, ours_mrays, var_mrays);
         free(text);
     }
+}
+
+/* Work groups of other shapes: cli_parse_group's limits; cli_gpu_set_group with shapes that do
+ * not divide the image (the CPU's images), refused shapes, a frame after it before the next upload
+ * (an error: the shaders are compiled again at the upload); render --group gives the default's
+ * PNG; bench records the shape in its JSON. */
+static void check_group(void)
+{
+    static const char *const good[] = {"8x4", "1x1", "1024x1", "32x32", "5x3"};
+    static const char *const bad[] = {"0x4", "33x32", "8", "4x1025", "x4", "8x4x2", ""};
+    static const uint32_t shapes[3][2] = {{5, 3}, {16, 16}, {1, 32}};
+    uint32_t g[2];
+    size_t i;
+    cli_gpu *gpu = NULL;
+    cli_scene s;
+    cli_scene_request req;
+    cli_ctx ctx = quiet();
+    dacvox_error e;
+    for (i = 0; i < sizeof good / sizeof good[0]; i++) CHECK_MSG(cli_parse_group(good[i], g) == 1, "%s", good[i]);
+    CHECK(cli_parse_group("5x3", g) && g[0] == 5 && g[1] == 3);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) CHECK_MSG(cli_parse_group(bad[i], g) == 0, "%s", bad[i]);
+    memset(&req, 0, sizeof req);
+    req.want_svdag32 = 1;
+    if (cli_scene_load(&ctx, "gen:menger:3", &req, &s)) {
+        CHECK_MSG(0, "cannot load gen:menger:3");
+        return;
+    }
+    if (cli_gpu_open(&gpu, NULL, 0, &e) == DACVOX_OK) {
+        dacvox_camera cam;
+        static uint8_t rgba[W * H * 4];
+        for (i = 0; i < 3; i++) {
+            CHECK_STATUS(cli_gpu_set_group(gpu, shapes[i][0], shapes[i][1], NULL), DACVOX_OK);
+            compare(gpu, &s, i == 2 ? CLI_SVDAG32 : CLI_OURS, 20.0 + 60.0 * (double)i, (int)(i & 1));
+        }
+        CHECK_STATUS(cli_gpu_set_group(gpu, 33, 32, NULL), DACVOX_ERROR_INVALID_ARGUMENT);
+        CHECK_STATUS(cli_gpu_set_group(gpu, 0, 4, NULL), DACVOX_ERROR_INVALID_ARGUMENT);
+        view(&s, 10.0, &cam);
+        CHECK_STATUS(cli_gpu_set_group(gpu, 8, 8, NULL), DACVOX_OK);
+        CHECK_STATUS(cli_gpu_frame(gpu, &cam, NULL, NULL, rgba, NULL, NULL), DACVOX_ERROR_INVALID_ARGUMENT);
+        compare(gpu, &s, CLI_SVDAG32, 10.0, 0); /* uploaded again: compiled for 8 x 8 */
+        cli_gpu_close(gpu);
+    } else {
+        CHECK_MSG(0, "cli_gpu_open: %s", e.message);
+    }
+    cli_scene_free(&s);
+    {
+        char a[512], b[512];
+        const char *render[] = {"dacvox", "render", "gen:menger:3", "-o", NULL, "--size", "61x47", "--gpu", "--shadows",
+                                "--group", "3x7"};
+        size_t na = 0, nb = 0;
+        uint8_t *pa, *pb;
+        snprintf(a, sizeof a, "%s", tu_tmp_path("group_default.png"));
+        snprintf(b, sizeof b, "%s", tu_tmp_path("group_3x7.png"));
+        render[4] = a;
+        CHECK(cli_status(9, render) == 0);
+        render[4] = b;
+        CHECK(cli_status(11, render) == 0);
+        pa = tu_read_file(a, &na);
+        pb = tu_read_file(b, &nb);
+        CHECK(pa && pb && na == nb && na > 0 && memcmp(pa, pb, na) == 0);
+        free(pa);
+        free(pb);
+        /* refused before anything is written */
+        snprintf(b, sizeof b, "%s", tu_tmp_path("group_refused.png"));
+        remove(b);
+        render[10] = "3x1000";
+        CHECK(cli_status(11, render) != 0);
+        pb = tu_read_file(b, &nb);
+        CHECK(pb == NULL);
+        free(pb);
+    }
+    {
+        const char *args[] = {"dacvox", "bench", "gen:menger:2", "--size", "16x16", "--frames", "1", "--warmup", "0",
+                              "--paths", "orbit", "--rays", "primary", "--cpu", "none", "--json", NULL, "--gpu",
+                              "--group", "4x8"};
+        char *text = bench_json(18, args, 16, "bench_group_default.json");
+        if (text) {
+            CHECK_MSG(strstr(text, "\"gpu_group\": [8, 4]") != NULL, "%.300s", text);
+            free(text);
+        }
+        text = bench_json(20, args, 16, "bench_group.json");
+        if (text) {
+            CHECK_MSG(strstr(text, "\"gpu_group\": [4, 8]") != NULL, "%.300s", text);
+            free(text);
+        }
+    }
+    printf("work groups of 5x3, 16x16 and 1x32 pixels: the CPU's images; render --group 3x7: the default's PNG\n");
 }
 
 /* bench --variant-generic: the variant is our blob's generic shader (no --variant needed), beside
@@ -550,6 +642,7 @@ int main(void)
     check_bench_two_scenes();
     check_bench_variant();
     check_bench_variant_generic();
+    check_group();
     return tu_finish("test_cli_render_gpu");
 #else
     return tu_skip("test_cli_render_gpu", "the CLI was built without tools/gpu");

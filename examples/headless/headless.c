@@ -82,9 +82,11 @@ static int context_osmesa(void)
 }
 
 /* ---- the compute shader: rays from the camera frame, shading as dacvox_render_rect ---- */
+/* 8 x 4 pixels per work group, one NVIDIA warp: the fastest shape for our blob measured there
+ * (docs/PERFORMANCE.md) */
 static const char *const SHADER_HEAD =
     "#version 430\n"
-    "layout(local_size_x = 8, local_size_y = 8) in;\n"
+    "layout(local_size_x = 8, local_size_y = 4) in;\n"
     "layout(std430, binding = 0) readonly buffer Scene { uint words[]; } scene;\n"
     "layout(std430, binding = 1) writeonly buffer Image { uint pixels[]; };\n"
     "layout(std430, binding = 2) readonly buffer Palette { uint palette[]; };\n"
@@ -255,7 +257,7 @@ int main(int argc, char **argv)
                                                                   (uint32_t)shading.background.b << 16);
 
     /* 5. One invocation per pixel, then the image back (r, g, b, a bytes in memory order). */
-    gl.DispatchCompute((cam.width + 7u) / 8u, (cam.height + 7u) / 8u, 1);
+    gl.DispatchCompute((cam.width + 7u) / 8u, (cam.height + 3u) / 4u, 1);
     gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     pixels = (uint32_t *)malloc((size_t)cam.width * cam.height * 4u);
     if (!pixels) return 1;

@@ -11,8 +11,10 @@ namespace viewer {
 
 // Rays from dacvox_camera_frame's floats and shading as dacvox_render_rect (default options,
 // no shadows), so a screenshot matches `dacvox render` of the same view.
+// 8 x 4 pixels per work group, one NVIDIA warp: as dacvox render --gpu, the fastest shape there
+// for our blob (docs/PERFORMANCE.md).
 static const char *const TRACE_HEAD = R"(#version 430
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 8, local_size_y = 4) in;
 layout(std430, binding = 0) readonly buffer Scene { uint words[]; } scene;
 layout(std430, binding = 1) readonly buffer Palette { uint palette[]; };
 layout(rgba8, binding = 0) writeonly uniform image2D target;
@@ -138,15 +140,8 @@ renderer::~renderer()
 
 void renderer::upload(const loaded_scene &s)
 {
-    // Our program leaves out what this blob does not use (glsl/README.md, "Specialising"), and
-    // keeps the per-ray stack in shared memory when it takes at most 21 words per invocation (3
-    // per inner level, 2 without unique children), as dacvox render --gpu does: faster there on
-    // NVIDIA cards, slower on deeper stacks (docs/PERFORMANCE.md).
+    // Our program leaves out what this blob does not use (glsl/README.md, "Specialising").
     std::string spec = s.blob->glsl_defines();
-    std::size_t inner = spec.find("DACVOX_INNER_LEVELS ");
-    unsigned long words = spec.find("DACVOX_UNIQUE_CHILDREN 0\n") != std::string::npos ? 2 : 3;
-    if (inner != std::string::npos && words * std::stoul(spec.substr(inner + 20)) <= 21)
-        spec += "#define DACVOX_SHARED_STACK 1\n";
     if (spec != spec_) {
         GLuint p = trace_program(spec.c_str());
         glDeleteProgram(trace_[0]);
@@ -212,7 +207,7 @@ double renderer::draw(const dacvox_camera &cam, structure which)
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, palette_[k]);
         glBindImageTexture(0, texture_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         glBeginQuery(GL_TIME_ELAPSED, query_);
-        glDispatchCompute((width_ + 7) / 8, (height_ + 7) / 8, 1);
+        glDispatchCompute((width_ + 7) / 8, (height_ + 3) / 4, 1);
         glEndQuery(GL_TIME_ELAPSED);
         query_pending_ = true;
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);

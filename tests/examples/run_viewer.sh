@@ -30,9 +30,12 @@ run "$WORK/ours_30.png" 30
 mrays=$(sed -n 's/.* \([0-9.]*\) Mrays\/s (\(GPU timer\|frame time\)).*/\1/p' "$WORK/ours_30.png.status")
 cat "$WORK/ours_30.png.status"
 awk -v m="${mrays:-0}" 'BEGIN { exit !(m > 0) }' || { echo "viewer: no positive Mrays/s in its status line" >&2; exit 1; }
-# The scene has at most 7 inner levels: our shader keeps its stack in shared memory, as the CLI's.
-grep -q "our shader for .*DACVOX_INNER_LEVELS [1-7];.*DACVOX_SHARED_STACK 1" "$WORK/ours_30.png.log" ||
-  { echo "viewer: our shader without the shared-memory stack" >&2; exit 1; }
+# Our shader is specialised for the blob, with the local stack, as the CLI's.
+grep -q "our shader for .*DACVOX_INNER_LEVELS [0-9]*;" "$WORK/ours_30.png.log" ||
+  { echo "viewer: our shader not specialised for the blob" >&2; exit 1; }
+if grep -q "DACVOX_SHARED_STACK" "$WORK/ours_30.png.log"; then
+  echo "viewer: our shader asks for the shared-memory stack" >&2; exit 1
+fi
 if [ -n "$CLI" ]; then
   "$CLI" render "$WORK/scene.vox" -o "$WORK/cli_30.png" --size 256x192 --orbit 30 --distance 1 --threads 1
   "$REF" diff "$WORK/cli_30.png" "$WORK/ours_30.png" 0.5

@@ -29,16 +29,17 @@ static const cli_command commands[] = {
     {"render", cli_cmd_render,
      "render FILE -o OUT.png [--size WxH] [--eye x,y,z --target x,y,z [--up x,y,z]] [--fov DEG]\n"
      "                  [--orbit DEG] [--elevation DEG] [--distance X] [--shadows] [--gpu] [--threads N]\n"
-     "                  [--baseline svdag32|thesis] [--define NAME[=VALUE]]... [--generic]"},
+     "                  [--baseline svdag32|thesis] [--define NAME[=VALUE]]... [--generic] [--group WxH]"},
     {"bench", cli_cmd_bench,
      "bench SCENE... [--size WxH] [--frames N] [--warmup N] [--warmup-seconds S] [--paths orbit,approach,random]\n"
      "                  [--rays primary,shadow] [--cpu 1,2|none] [--gpu] [--no-baseline] [--seed S]\n"
      "                  [--distance X] [--geometry-only] [--csv FILE] [--json FILE] [--define NAME[=VALUE]]...\n"
-     "                  [--variant NAME[=VALUE]]... [--variant-generic] [--generic]\n"
+     "                  [--variant NAME[=VALUE]]... [--variant-generic] [--generic] [--group WxH]\n"
      "                  Mrays/s, ours vs SVDAG32 vs the thesis DAC; --define: a glsl/dacvox.glsl switch\n"
      "                  for our blob's GPU shader (e.g. DACVOX_BOUNDS_CHECK, DACVOX_MAX_STEPS=4096);\n"
      "                  --variant: also trace our blob in a shader with these switches, in turns (ours/var);\n"
-     "                  our blob's shaders are specialised for each blob unless --generic (--variant-generic)"},
+     "                  our blob's shaders are specialised for each blob unless --generic (--variant-generic);\n"
+     "                  --group: the GPU work group in pixels, for every structure (default 8x4)"},
 };
 
 static void print_usage(FILE *f)

@@ -36,6 +36,7 @@ typedef struct bench_args {
     int generic;            /* --generic: our blob's shader not specialised for each blob */
     int variant_generic;    /* --variant-generic: nor the variant's */
     int have_variant;       /* a variant is traced: --variant or --variant-generic */
+    uint32_t group[2];      /* --group: the GPU work group's width and height (0: the renderer's) */
     unsigned long long seed;
     double distance;        /* scale of every path's camera distance (CLI_BENCH_DISTANCE by default) */
     const char *csv, *json;
@@ -203,6 +204,10 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
             if (!cli_gpu_add_define(s[2] == 'd' ? a->defines : a->variant, v))
                 return cli_fail(ctx, "bench: %s takes NAME or NAME=VALUE (letters, digits, '_', '.')", s);
             i++;
+        } else if (!strcmp(s, "--group")) {
+            if (!cli_parse_group(v, a->group))
+                return cli_fail(ctx, "bench: --group takes WxH, 1 to 1024 invocations in all");
+            i++;
         } else if (!strcmp(s, "--gpu")) a->gpu = 1;
         else if (!strcmp(s, "--generic")) a->generic = 1;
         else if (!strcmp(s, "--variant-generic")) a->variant_generic = 1;
@@ -219,6 +224,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, bench_args *a)
     a->have_variant = a->variant[0] || a->variant_generic;
     if (a->have_variant && !a->gpu) return cli_fail(ctx, "bench: --variant needs --gpu");
     if (a->generic && !a->gpu) return cli_fail(ctx, "bench: --generic needs --gpu");
+    if (a->group[0] && !a->gpu) return cli_fail(ctx, "bench: --group needs --gpu");
     if (!a->thread_counts && !a->gpu) return cli_fail(ctx, "bench: nothing to run (--cpu none and no --gpu)");
 #if !defined(DACVOX_CLI_GPU)
     if (a->gpu) return cli_fail(ctx, "bench: --gpu: this dacvox was built without GPU support");
@@ -363,8 +369,10 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
                     a->distance);
         json_defines(&t, "gpu_defines", a->defines);
         json_defines(&t, "gpu_variant", a->variant);
-        text_printf(&t, "\n \"gpu_generic\": %s, \"gpu_variant_generic\": %s,", a->generic ? "true" : "false",
-                    a->variant_generic ? "true" : "false");
+        text_printf(&t, "\n \"gpu_generic\": %s, \"gpu_variant_generic\": %s, \"gpu_group\": [%u, %u],",
+                    a->generic ? "true" : "false", a->variant_generic ? "true" : "false",
+                    (unsigned)(a->group[0] ? a->group[0] : CLI_GPU_GROUP_DEFAULT_W),
+                    (unsigned)(a->group[0] ? a->group[1] : CLI_GPU_GROUP_DEFAULT_H));
         text_printf(&t, "\n \"rows\": [");
         for (i = 0; i < n; i++) {
             const bench_row *r = &rows[i];
@@ -408,6 +416,31 @@ static void fill_ratios(bench_row *rows, size_t n)
             else rows[i].ratio_variant = r;
         }
     }
+}
+
+/* Every structure traces the same hits (the same traversal over the same cells): a row of the
+ * same scene, device, path and ray kind whose hits differ from our blob's was traced by a wrong
+ * shader or reader (a --variant that breaks the traversal, a miscompile), and its rate means
+ * nothing. Each such row is reported; 1 when there is one. */
+static int hits_differ(cli_ctx *ctx, const bench_row *rows, size_t n)
+{
+    size_t i, j;
+    int bad = 0;
+    for (i = 0; i < n; i++) {
+        if (rows[i].which != CLI_OURS) continue;
+        for (j = 0; j < n; j++) {
+            if (rows[j].which == CLI_OURS || strcmp(rows[j].scene, rows[i].scene) ||
+                strcmp(rows[j].device, rows[i].device) || rows[j].path != rows[i].path ||
+                rows[j].shadows != rows[i].shadows || rows[j].hits == rows[i].hits)
+                continue;
+            fprintf(ctx->err, "bench: %s %s %s %s: %s hit %llu rays, ours %llu: not the same traversal\n",
+                    rows[j].scene, rows[j].device, path_names[rows[j].path], rows[j].shadows ? "shadow" : "primary",
+                    cli_structure_name(rows[j].which), (unsigned long long)rows[j].hits,
+                    (unsigned long long)rows[i].hits);
+            bad = 1;
+        }
+    }
+    return bad;
 }
 
 /* One thread count and path of one scene on the CPU, every structure in rows (NULL: not traced)
@@ -635,12 +668,14 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
         dacvox_error e;
         dacvox_status st = cli_gpu_open(&gpu, a.defines, a.generic, &e);
         if (st == DACVOX_OK) st = cli_gpu_set_variant(gpu, a.variant, a.variant_generic, &e);
+        if (st == DACVOX_OK && a.group[0]) st = cli_gpu_set_group(gpu, a.group[0], a.group[1], &e);
         if (st != DACVOX_OK) {
             cli_gpu_close(gpu);
             free(rgba);
             return cli_fail_status(ctx, "bench: GPU", st, &e);
         }
         fprintf(ctx->err, "bench: GPU: %s\n", cli_gpu_renderer(gpu));
+        if (a.group[0]) fprintf(ctx->err, "bench: work groups of %ux%u\n", (unsigned)a.group[0], (unsigned)a.group[1]);
         if (a.defines[0]) fprintf(ctx->err, "bench: our blob's shader with:\n%s", a.defines);
         if (a.variant[0]) fprintf(ctx->err, "bench: the variant's shader (our blob) with:\n%s", a.variant);
         if (a.generic) fprintf(ctx->err, "bench: our blob's shader generic (not specialised per blob)\n");
@@ -687,6 +722,7 @@ int cli_cmd_bench(cli_ctx *ctx, int argc, char **argv)
     fill_ratios(rows, n);
     print_table(ctx, rows, n);
     rc = write_outputs(ctx, &a, rows, n);
+    if (hits_differ(ctx, rows, n)) rc = 1;
 done:
 #if defined(DACVOX_CLI_GPU)
     cli_gpu_close(gpu);

@@ -59,6 +59,7 @@ typedef struct render_args {
     cli_scene_request req;
     char defines[CLI_GPU_DEFINES_SIZE];
     int generic; /* --generic: our blob's shader not specialised for the blob */
+    uint32_t group[2]; /* --group: the work group's width and height (0: the renderer's) */
 } render_args;
 
 static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
@@ -119,6 +120,10 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
             if (!cli_gpu_add_define(a->defines, v))
                 return cli_fail(ctx, "render: --define takes NAME or NAME=VALUE (letters, digits, '_', '.')");
             i++;
+        } else if (!strcmp(s, "--group")) {
+            if (!cli_parse_group(v, a->group))
+                return cli_fail(ctx, "render: --group takes WxH, 1 to 1024 invocations in all");
+            i++;
         } else if (!strcmp(s, "--shadows")) a->shadows = 1;
         else if (!strcmp(s, "--generic")) a->generic = 1;
         else if (!strcmp(s, "--gpu")) a->gpu = 1;
@@ -132,6 +137,7 @@ static int parse_args(cli_ctx *ctx, int argc, char **argv, render_args *a)
     if (!a->out) return cli_fail(ctx, "render: missing -o OUT.png");
     if (a->defines[0] && !a->gpu) return cli_fail(ctx, "render: --define needs --gpu");
     if (a->generic && !a->gpu) return cli_fail(ctx, "render: --generic needs --gpu");
+    if (a->group[0] && !a->gpu) return cli_fail(ctx, "render: --group needs --gpu");
     if (a->have_eye != a->have_target) return cli_fail(ctx, "render: --eye and --target go together");
     if (a->have_eye && a->have_orbit) return cli_fail(ctx, "render: --orbit and --eye/--target exclude each other");
     if (a->have_up && !a->have_eye) return cli_fail(ctx, "render: --up needs --eye and --target");
@@ -180,7 +186,7 @@ int cli_cmd_render(cli_ctx *ctx, int argc, char **argv)
         goto done;
     }
     if (a.gpu) {
-        st = cli_render_gpu(&scene, a.which, a.defines, a.generic, &cam, &opt, rgba, &e);
+        st = cli_render_gpu(&scene, a.which, a.defines, a.generic, a.group[0] ? a.group : NULL, &cam, &opt, rgba, &e);
         if (st != DACVOX_OK) {
             cli_fail_status(ctx, "render: GPU", st, &e);
             goto done;

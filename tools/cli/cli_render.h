@@ -92,6 +92,14 @@ double cli_now(void);
  * '_' and '.'; 64 characters each at most). 1 on success; 0 for a bad spec or when it would not
  * fit. */
 int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec);
+/* The GPU renderer's work group unless set: 8 x 4 pixels (cli_render_gpu.c says why). */
+#define CLI_GPU_GROUP_DEFAULT_W 8u
+#define CLI_GPU_GROUP_DEFAULT_H 4u
+/* 1 when a work group of w x h invocations is one every GL 4.3 compute implementation takes:
+ * each side and the product 1..1024. */
+int cli_group_fits(uint32_t w, uint32_t h);
+/* --group "WxH" (cli_parse_size, then cli_group_fits) into group[0], group[1]. 1 on success. */
+int cli_parse_group(const char *s, uint32_t group[2]);
 
 #if defined(DACVOX_CLI_GPU)
 /* A headless GL context with the render shaders compiled, and the scene buffers on the card. */
@@ -99,15 +107,16 @@ typedef struct cli_gpu cli_gpu;
 
 /* defines (may be NULL): cli_gpu_add_define's lines, put before the include in our blob's
  * shader only (the baselines' shaders are compiled as always). Our blob's shader is compiled
- * for each blob's specialisation (dacvox_blob_glsl_defines) at its upload, unless generic, with
- * the per-ray stack in shared memory where it takes at most CLI_SHARED_STACK_MAX_WORDS words per
- * invocation (unless defines name DACVOX_SHARED_STACK). */
+ * for each blob's specialisation (dacvox_blob_glsl_defines) at its upload, unless generic.
+ * Work groups of CLI_GPU_GROUP_DEFAULT_W x _H pixels unless set. */
 dacvox_status cli_gpu_open(cli_gpu **gpu, const char *defines, int generic, dacvox_error *err);
+/* The work group's width and height in pixels for every structure's shader (cli_group_fits);
+ * before the uploads, whose shaders it compiles again. */
+dacvox_status cli_gpu_set_group(cli_gpu *gpu, uint32_t w, uint32_t h, dacvox_error *err);
 /* The switches (cli_gpu_add_define's lines) of the CLI_VARIANT shader, and whether it is left
  * unspecialised (generic); before its upload. */
 dacvox_status cli_gpu_set_variant(cli_gpu *gpu, const char *defines, int generic, dacvox_error *err);
-/* The specialisation lines our blob's (or the variant's) shader was last compiled with, the
- * shared-memory stack's included (CLI_SHARED_STACK_MAX_WORDS in cli_render_gpu.c); "" when
+/* The specialisation lines our blob's (or the variant's) shader was last compiled with; "" when
  * generic or not yet uploaded. */
 const char *cli_gpu_specialization(const cli_gpu *gpu, cli_structure which);
 /* The GL renderer and version strings, for reports. */
@@ -127,7 +136,7 @@ typedef struct cli_gpu_times {
     double wall;
 } cli_gpu_times;
 
-/* Renders one frame with the shading of dacvox_render_rect, 8 x 8 pixels per work group.
+/* Renders one frame with the shading of dacvox_render_rect, one invocation per pixel.
  * times (may be NULL) receives its timings (the image readback not included); rgba (may be
  * NULL) the image; stats (may be NULL) the rays (read back from the pixels' flags). */
 dacvox_status cli_gpu_frame(cli_gpu *gpu, const dacvox_camera *cam, const dacvox_render_options *opt,
@@ -135,10 +144,11 @@ dacvox_status cli_gpu_frame(cli_gpu *gpu, const dacvox_camera *cam, const dacvox
 void cli_gpu_close(cli_gpu *gpu); /* NULL is a no-op */
 #endif
 
-/* One image on the GPU (open, upload, frame, close). Without GPU support: UNSUPPORTED. */
+/* One image on the GPU (open, upload, frame, close); group (may be NULL: 8 x 4) the work
+ * group's width and height. Without GPU support: UNSUPPORTED. */
 dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, int generic,
-                             const dacvox_camera *cam,
-                             const dacvox_render_options *opt, uint8_t *rgba, dacvox_error *err);
+                             const uint32_t *group, const dacvox_camera *cam, const dacvox_render_options *opt,
+                             uint8_t *rgba, dacvox_error *err);
 
 /* ---- parsing helpers (cli_render.c) ---- */
 

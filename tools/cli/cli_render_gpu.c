@@ -1,5 +1,5 @@
-/* render --gpu and bench --gpu: the traversal include inside a render compute shader (8 x 8
- * pixels per work group, one pixel per invocation) through tools/gpu's headless GL context. The
+/* render --gpu and bench --gpu: the traversal include inside a render compute shader (8 x 4
+ * pixels per work group unless set, one pixel per invocation) through tools/gpu's headless GL context. The
  * shader makes the rays and shades exactly as dacvox_render_rect (the same float operations,
  * marked precise so that no multiply-add is fused), so the two images differ only where the
  * traversals do. */
@@ -50,39 +50,37 @@ int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec)
     return 1;
 }
 
+int cli_group_fits(uint32_t w, uint32_t h) { return w >= 1u && h >= 1u && w <= 1024u && h <= 1024u && w * h <= 1024u; }
+
+int cli_parse_group(const char *s, uint32_t group[2])
+{
+    uint32_t w, h;
+    if (!cli_parse_size(s, &w, &h) || !cli_group_fits(w, h)) return 0;
+    group[0] = w;
+    group[1] = h;
+    return 1;
+}
+
 #if defined(DACVOX_CLI_GPU)
 
 #include "dacvox_gpu.h"
 
-#define CLI_GPU_GROUP 8u
-/* Our blob's specialised shaders keep the per-ray stack in shared memory (DACVOX_SHARED_STACK)
- * when it takes at most this many words per invocation (3 per inner level, 2 for a blob without
- * unique children: glsl/dacvox.glsl's DVT_STACK_WORDS), unless the caller's switches name it.
- * Side by side on NVIDIA H100 and H200 cards: 1.02x-1.16x faster on 3-word stacks up to 7 levels
- * (the thesis models, generated scenes up to 256^3), mostly slower from 8 on (0.72x-0.95x on
- * colour scenes of 512^3 and more, whose caches the shared array takes from); 1.32x faster on
- * 2-word stacks of 9 and 10 levels (sphere 1024 and terrain 2048 with --read-cost 64). The
- * generic shader's stack is 20 levels deep, too much for shared memory. llvmpipe runs 1.2x slower
- * with it, which the GPU path there accepts for one rule that its tests exercise
- * (docs/PERFORMANCE.md). */
-#define CLI_SHARED_STACK_MAX_WORDS 21u
-
-/* 1 when a blob of `inner` inner levels with specialisation lines spec gets the shared stack. */
-static int shared_stack_fits(const char *spec, uint32_t inner)
-{
-    uint32_t words = strstr(spec, "#define DACVOX_UNIQUE_CHILDREN 0\n") ? 2u : 3u;
-    return words * inner <= CLI_SHARED_STACK_MAX_WORDS;
-}
-/* the blob's specialisation lines and the stack's */
-#define CLI_GPU_SPEC_SIZE (DACVOX_GLSL_DEFINES_SIZE + 32)
+/* The work group, CLI_GPU_GROUP_DEFAULT_W x _H: 8 x 4 pixels, one warp of an NVIDIA card. On an
+ * H200 our blob traced the thesis models 1.07x-1.18x faster in it (local per-ray stack) than in
+ * the 8 x 8 groups with the stack in shared memory used before, the 1024^3-2048^3 scenes 1.27x
+ * and 1.36x, and SVDAG32 0.94x-0.98x as fast: ours / SVDAG32 0.65-0.73 against 0.54-0.66. In
+ * 8 x 4 groups the shared stack (DACVOX_SHARED_STACK), 1.02x-1.32x faster in 8 x 8 ones, is
+ * 0.83x-0.98x as fast as the local one, so this renderer uses it only when the caller's switches
+ * ask (docs/PERFORMANCE.md, twelfth session). */
+/* the blob's specialisation lines */
+#define CLI_GPU_SPEC_SIZE DACVOX_GLSL_DEFINES_SIZE
 
 /* Pixels come back as r | g << 8 | b << 16 | flags << 24. */
 #define CLI_GPU_FLAG_HIT 1u
 #define CLI_GPU_FLAG_SHADOW_RAY 2u
 
+/* after "#version 430" and the work group's layout line (cli_gpu's head) */
 static const char *const SHADER_HEAD =
-    "#version 430\n"
-    "layout(local_size_x = 8, local_size_y = 8) in;\n"
     "layout(std430, binding = 0) readonly buffer Scene { uint words[]; } scene;\n"
     "layout(std430, binding = 1) writeonly buffer Image { uint pixels[]; };\n"
     "layout(std430, binding = 2) readonly buffer Palette { uint palette[]; };\n"
@@ -160,6 +158,8 @@ struct cli_gpu {
     cli_structure which; /* the structure frames trace */
     char defines[CLI_GPU_DEFINES_SIZE]; /* our blob's switches (cli_gpu_add_define) */
     char variant[CLI_GPU_DEFINES_SIZE];  /* CLI_VARIANT's switches */
+    uint32_t group[2];                  /* the work group's width and height in pixels */
+    char head[96];                      /* the shaders' first lines: version and work group */
     uint32_t *pixels;               /* readback, width * height words */
     size_t pixel_words;
     char describe[320];
@@ -177,6 +177,14 @@ static dacvox_status gpu_fail(dacvox_error *err, dacvox_status st, const char *m
     return st;
 }
 
+static void set_head(cli_gpu *g, uint32_t w, uint32_t h)
+{
+    g->group[0] = w;
+    g->group[1] = h;
+    snprintf(g->head, sizeof g->head, "#version 430\nlayout(local_size_x = %u, local_size_y = %u) in;\n",
+             (unsigned)w, (unsigned)h);
+}
+
 dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, int generic, dacvox_error *err)
 {
     cli_gpu *g = (cli_gpu *)calloc(1, sizeof *g);
@@ -191,6 +199,7 @@ dacvox_status cli_gpu_open(cli_gpu **out, const char *defines, int generic, dacv
         strcpy(g->defines, defines);
     }
     g->generic[CLI_OURS] = generic;
+    set_head(g, CLI_GPU_GROUP_DEFAULT_W, CLI_GPU_GROUP_DEFAULT_H);
     st = dacvox_gpu_create(NULL, &g->gpu, err);
     if (st != DACVOX_OK) {
         free(g);
@@ -214,6 +223,21 @@ dacvox_status cli_gpu_set_variant(cli_gpu *g, const char *defines, int generic, 
     return DACVOX_OK;
 }
 
+dacvox_status cli_gpu_set_group(cli_gpu *g, uint32_t w, uint32_t h, dacvox_error *err)
+{
+    int k;
+    if (!cli_group_fits(w, h))
+        return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "work group: 1 to 1024 invocations in all");
+    if (w == g->group[0] && h == g->group[1]) return DACVOX_OK;
+    set_head(g, w, h);
+    for (k = 0; k < CLI_STRUCTURES; k++) { /* compiled again on their next upload */
+        dacvox_gpu_program_destroy(g->program[k]);
+        g->program[k] = NULL;
+        g->spec[k][0] = '\0';
+    }
+    return DACVOX_OK;
+}
+
 const char *cli_gpu_specialization(const cli_gpu *g, cli_structure which) { return g->spec[which]; }
 
 /* Our blob's program gets the caller's switches (e.g. --define DACVOX_SHARED_LEVELS copies the
@@ -226,18 +250,19 @@ static dacvox_status program_for(cli_gpu *g, cli_structure which, const char *sp
                           : which == CLI_THESIS  ? "#define DACVOX_THESIS 1\n"
                           : which == CLI_VARIANT ? g->variant
                                                  : g->defines;
-    const char *sources[5];
+    const char *sources[6];
     dacvox_status st;
     if (g->program[which] && !strcmp(g->spec[which], spec)) return DACVOX_OK;
     dacvox_gpu_program_destroy(g->program[which]);
     g->program[which] = NULL;
     g->spec[which][0] = '\0';
-    sources[0] = SHADER_HEAD;
-    sources[1] = defines;
-    sources[2] = spec;
-    sources[3] = dacvox_gpu_glsl_source();
-    sources[4] = SHADER_MAIN;
-    st = dacvox_gpu_program_create(g->gpu, sources, 5, &g->program[which], NULL, 0, err);
+    sources[0] = g->head;
+    sources[1] = SHADER_HEAD;
+    sources[2] = defines;
+    sources[3] = spec;
+    sources[4] = dacvox_gpu_glsl_source();
+    sources[5] = SHADER_MAIN;
+    st = dacvox_gpu_program_create(g->gpu, sources, 6, &g->program[which], NULL, 0, err);
     if (st == DACVOX_OK) strcpy(g->spec[which], spec);
     return st;
 }
@@ -262,10 +287,6 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
         snprintf(spec, sizeof spec, "#define DACVOX_INNER_LEVELS %u\n",
                  (unsigned)(which == CLI_SVDAG32 ? s->svdag32.words[DV_SVDAG32_LEAF_DEPTH]
                                                  : s->thesis.words[DV_THESIS_TRACE_LEVELS] - 1u));
-    if (st == DACVOX_OK && spec[0] && (which == CLI_OURS || which == CLI_VARIANT) &&
-        shared_stack_fits(spec, s->words[DV_BLOB_HDR_INNER_LEVELS]) &&
-        !strstr(which == CLI_OURS ? g->defines : g->variant, "#define DACVOX_SHARED_STACK "))
-        strcat(spec, "#define DACVOX_SHARED_STACK 1\n");
     if (st == DACVOX_OK) st = program_for(g, which, spec, err);
     if (st != DACVOX_OK) return st;
     if (which == CLI_SVDAG32) {
@@ -340,7 +361,7 @@ dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_r
     size_t words, i;
     dacvox_status st = dacvox_camera_frame(cam, &f, err);
     if (st != DACVOX_OK) return st;
-    if (!g->scene[g->which] || !g->palette[g->which])
+    if (!g->scene[g->which] || !g->palette[g->which] || !g->program[g->which])
         return gpu_fail(err, DACVOX_ERROR_INVALID_ARGUMENT, "no scene uploaded");
     if (!opt) {
         dacvox_render_options_defaults(&defaults);
@@ -367,8 +388,8 @@ dacvox_status cli_gpu_frame(cli_gpu *g, const dacvox_camera *cam, const dacvox_r
     bind[1] = g->image;
     bind[2] = g->palette[g->which];
     if (times) t0 = cli_now();
-    st = dacvox_gpu_dispatch(g->program[g->which], bind, 3, (f.width + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP,
-                             (f.height + CLI_GPU_GROUP - 1) / CLI_GPU_GROUP, 1, times ? &times->timer : NULL, err);
+    st = dacvox_gpu_dispatch(g->program[g->which], bind, 3, (f.width + g->group[0] - 1) / g->group[0],
+                             (f.height + g->group[1] - 1) / g->group[1], 1, times ? &times->timer : NULL, err);
     if (st != DACVOX_OK) return st;
     if (times) {
         /* Reading one word waits for the dispatch: the wall clock then covers all its work. */
@@ -422,11 +443,12 @@ void cli_gpu_close(cli_gpu *g)
 }
 
 dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, int generic,
-                             const dacvox_camera *cam, const dacvox_render_options *opt, uint8_t *rgba,
-                             dacvox_error *err)
+                             const uint32_t *group, const dacvox_camera *cam, const dacvox_render_options *opt,
+                             uint8_t *rgba, dacvox_error *err)
 {
     cli_gpu *g = NULL;
     dacvox_status st = cli_gpu_open(&g, defines, generic, err);
+    if (st == DACVOX_OK && group) st = cli_gpu_set_group(g, group[0], group[1], err);
     if (st == DACVOX_OK) st = cli_gpu_upload(g, s, which, err);
     if (st == DACVOX_OK) st = cli_gpu_frame(g, cam, opt, NULL, rgba, NULL, err);
     cli_gpu_close(g);
@@ -436,13 +458,14 @@ dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char
 #else
 
 dacvox_status cli_render_gpu(const cli_scene *s, cli_structure which, const char *defines, int generic,
-                             const dacvox_camera *cam, const dacvox_render_options *opt, uint8_t *rgba,
-                             dacvox_error *err)
+                             const uint32_t *group, const dacvox_camera *cam, const dacvox_render_options *opt,
+                             uint8_t *rgba, dacvox_error *err)
 {
     (void)s;
     (void)which;
     (void)defines;
     (void)generic;
+    (void)group;
     (void)cam;
     (void)opt;
     (void)rgba;
