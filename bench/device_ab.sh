@@ -12,6 +12,8 @@
 #                 shared stack (variant), in the default 8 x 4 work groups
 #   f.csv         the thesis models and the deep scenes in 8 x 8 work groups (--group 8x8), the
 #                 shape before the twelfth session, against a.csv's and c.csv's 8 x 4
+#   g<W>x<H>.csv  the same in other groups of one warp (16x2, 32x1, 4x8; 4x8 was within 2% of
+#                 8x4 on an H200)
 #   q.csv         with QUICK=1 only: ours, generic (variant), SVDAG32 and thesis, thesis models
 . "$(dirname "$0")/device_setup.sh"
 vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err; }
@@ -48,4 +50,8 @@ timeout ${LIMIT_E:-60} ./dacvox bench R/*_p.dacvox $B --frames 5 --no-baseline -
   --csv $R/e.csv 2>&1 | q; save
 timeout ${LIMIT_F:-90} ./dacvox bench T/*.vox gen:sphere:1024 gen:terrain:2048 $B --frames 5 --group 8x8 \
   --csv $R/f.csv 2>&1 | q; save
+for g in 16x2 32x1 4x8; do
+  timeout ${LIMIT_G:-90} ./dacvox bench T/*.vox gen:sphere:1024 gen:terrain:2048 $B --frames 5 --group $g \
+    --csv $R/g$g.csv 2>&1 | q; save
+done
 ls $R
