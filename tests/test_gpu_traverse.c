@@ -9,12 +9,13 @@
  * lookups; the per-ray stack local and in shared memory (DACVOX_SHARED_STACK: the generic shader
  * with shared levels, the baselines' generic shaders). Every blob is also traced by a shader
  * specialised for it (dacvox_blob_glsl_defines), alone, with the benchmark switch
- * DVT_NODE_IN_REGISTERS and with DACVOX_SHARED_STACK (as the CLI compiles it for hardware), the
- * baselines by shaders whose stack has exactly their inner levels (DACVOX_INNER_LEVELS), and each
- * must be an empty scene to shaders specialised for less than it uses (another leaf kind, fewer
- * DAC levels, no unique children, one inner level fewer). A later format minor's layout of a blob
- * (a grown header) gives the original's answers to the generic shader and none to the
- * specialised one. Skips (77) only when no OpenGL 4.3 context can be created at all. */
+ * DVT_NODE_IN_REGISTERS and with DACVOX_SHARED_STACK (an engine's option, faster in 8x8 work
+ * groups on NVIDIA), the baselines by shaders whose stack has exactly their inner levels
+ * (DACVOX_INNER_LEVELS), and each must be an empty scene to shaders specialised for less than
+ * it uses (another leaf kind, fewer DAC levels, no unique children, one inner level fewer). A
+ * later format minor's layout of a blob (a grown header) gives the original's answers to the
+ * generic shader and none to the specialised one. Skips (77) only when no OpenGL 4.3 context
+ * can be created at all. */
 #include "dacvox/traverse.h"
 #include "harness.h"
 #include "test_blob_later_minor.h"
@@ -349,7 +350,7 @@ static void run_scene(gpu_state *g, const char *name, const dacvox_voxel *v, siz
             char regs[2 * DACVOX_GLSL_DEFINES_SIZE];
             snprintf(regs, sizeof regs, "#define DVT_NODE_IN_REGISTERS 1\n%s", spec);
             g->program[BLOB_SPEC_REGS] = spec_program(g, regs);
-            /* the per-ray stack in shared memory, as the CLI compiles it for hardware drivers */
+            /* the per-ray stack in shared memory (DACVOX_SHARED_STACK, an engine's option) */
             snprintf(regs, sizeof regs, "#define DACVOX_SHARED_STACK 1\n%s", spec);
             g->program[BLOB_SPEC_STACK] = spec_program(g, regs);
         }
