@@ -92,7 +92,13 @@ double cli_now(void);
  * '_' and '.'; 64 characters each at most). 1 on success; 0 for a bad spec or when it would not
  * fit. */
 int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec);
-/* The GPU renderer's work group unless set: 8 x 4 pixels (cli_render_gpu.c says why). */
+/* The GPU renderer's work group unless set: 8 x 4 pixels, one warp of an NVIDIA card. On an H200
+ * our blob traced the thesis models 1.07x-1.18x faster in it (local per-ray stack) than in the
+ * 8 x 8 groups with the stack in shared memory used before, the 1024^3-2048^3 scenes 1.27x and
+ * 1.36x, and SVDAG32 0.94x-0.98x as fast: ours / SVDAG32 0.65-0.73 against 0.54-0.66 (an H100:
+ * 0.70 against 0.60). In 8 x 4 groups the shared stack (DACVOX_SHARED_STACK), 1.02x-1.32x faster
+ * in 8 x 8 ones, is 0.83x-0.98x as fast as the local one, so the renderer uses it only when the
+ * caller's switches ask (docs/PERFORMANCE.md, twelfth session). */
 #define CLI_GPU_GROUP_DEFAULT_W 8u
 #define CLI_GPU_GROUP_DEFAULT_H 4u
 /* 1 when a work group of w x h invocations is one every GL 4.3 compute implementation takes:

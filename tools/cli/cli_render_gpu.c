@@ -1,6 +1,6 @@
 /* render --gpu and bench --gpu: the traversal include inside a render compute shader (8 x 4
- * pixels per work group unless set, one pixel per invocation) through tools/gpu's headless GL context. The
- * shader makes the rays and shades exactly as dacvox_render_rect (the same float operations,
+ * pixels per work group unless set, one pixel per invocation) through tools/gpu's headless GL
+ * context. The shader makes the rays and shades exactly as dacvox_render_rect (the same float operations,
  * marked precise so that no multiply-add is fused), so the two images differ only where the
  * traversals do. */
 #include "cli_render.h"
@@ -50,7 +50,10 @@ int cli_gpu_add_define(char defines[CLI_GPU_DEFINES_SIZE], const char *spec)
     return 1;
 }
 
-int cli_group_fits(uint32_t w, uint32_t h) { return w >= 1u && h >= 1u && w <= 1024u && h <= 1024u && w * h <= 1024u; }
+int cli_group_fits(uint32_t w, uint32_t h)
+{
+    return w >= 1u && h >= 1u && w <= 1024u && h <= 1024u && w * h <= 1024u;
+}
 
 int cli_parse_group(const char *s, uint32_t group[2])
 {
@@ -65,13 +68,6 @@ int cli_parse_group(const char *s, uint32_t group[2])
 
 #include "dacvox_gpu.h"
 
-/* The work group, CLI_GPU_GROUP_DEFAULT_W x _H: 8 x 4 pixels, one warp of an NVIDIA card. On an
- * H200 our blob traced the thesis models 1.07x-1.18x faster in it (local per-ray stack) than in
- * the 8 x 8 groups with the stack in shared memory used before, the 1024^3-2048^3 scenes 1.27x
- * and 1.36x, and SVDAG32 0.94x-0.98x as fast: ours / SVDAG32 0.65-0.73 against 0.54-0.66. In
- * 8 x 4 groups the shared stack (DACVOX_SHARED_STACK), 1.02x-1.32x faster in 8 x 8 ones, is
- * 0.83x-0.98x as fast as the local one, so this renderer uses it only when the caller's switches
- * ask (docs/PERFORMANCE.md, twelfth session). */
 /* the blob's specialisation lines */
 #define CLI_GPU_SPEC_SIZE DACVOX_GLSL_DEFINES_SIZE
 
