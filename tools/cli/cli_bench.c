@@ -397,19 +397,23 @@ static int write_outputs(cli_ctx *ctx, const bench_args *a, const bench_row *row
     return 0;
 }
 
+/* 1 when row b is another structure's row of our blob's row a: the same scene, device, path and
+ * ray kind. */
+static int beside_ours(const bench_row *a, const bench_row *b)
+{
+    return a->which == CLI_OURS && b->which != CLI_OURS && !strcmp(b->scene, a->scene) &&
+           !strcmp(b->device, a->device) && b->path == a->path && b->shadows == a->shadows;
+}
+
 /* Ratios ours / SVDAG32, ours / thesis DAC and ours / --variant between rows of the same scene,
  * device, path and ray kind. */
 static void fill_ratios(bench_row *rows, size_t n)
 {
     size_t i, j;
     for (i = 0; i < n; i++) {
-        if (rows[i].which != CLI_OURS) continue;
         for (j = 0; j < n; j++) {
             double r;
-            if (rows[j].which == CLI_OURS || strcmp(rows[j].scene, rows[i].scene) ||
-                strcmp(rows[j].device, rows[i].device) || rows[j].path != rows[i].path ||
-                rows[j].shadows != rows[i].shadows || !(row_mrays(&rows[j]) > 0))
-                continue;
+            if (!beside_ours(&rows[i], &rows[j]) || !(row_mrays(&rows[j]) > 0)) continue;
             r = row_mrays(&rows[i]) / row_mrays(&rows[j]);
             if (rows[j].which == CLI_SVDAG32) rows[i].ratio = r;
             else if (rows[j].which == CLI_THESIS) rows[i].ratio_thesis = r;
@@ -427,12 +431,8 @@ static int hits_differ(cli_ctx *ctx, const bench_row *rows, size_t n)
     size_t i, j;
     int bad = 0;
     for (i = 0; i < n; i++) {
-        if (rows[i].which != CLI_OURS) continue;
         for (j = 0; j < n; j++) {
-            if (rows[j].which == CLI_OURS || strcmp(rows[j].scene, rows[i].scene) ||
-                strcmp(rows[j].device, rows[i].device) || rows[j].path != rows[i].path ||
-                rows[j].shadows != rows[i].shadows || rows[j].hits == rows[i].hits)
-                continue;
+            if (!beside_ours(&rows[i], &rows[j]) || rows[j].hits == rows[i].hits) continue;
             fprintf(ctx->err, "bench: %s %s %s %s: %s hit %llu rays, ours %llu: not the same traversal\n",
                     rows[j].scene, rows[j].device, path_names[rows[j].path], rows[j].shadows ? "shadow" : "primary",
                     cli_structure_name(rows[j].which), (unsigned long long)rows[j].hits,
