@@ -2,7 +2,8 @@
 # One call of the device tool (bench/device_prepare.sh filled .devbench): the driver's shader
 # statistics, then side-by-side benches on the card, saved after each into $OUT/r.tgz:
 #   vk.tsv        vk_shader_stats of ours (generic), SVDAG32, thesis and the vk/both sets of
-#                 device_variants.txt
+#                 device_variants.txt, in 8 x 4 work groups (vk88.tsv: the same in 8 x 8: does
+#                 the driver give one-warp groups other registers?)
 #   v<i>.csv      ours against bench/both variant i (--variant: both shaders take turns)
 #   a.csv         ours (specialised per blob), SVDAG32 and thesis on the thesis models
 #   b.csv         the same on the default, --read-cost 1 and --read-cost 8 blobs of those models
@@ -16,7 +17,7 @@
 #                 8x4 on an H200)
 #   q.csv         with QUICK=1 only: ours, generic (variant), SVDAG32 and thesis, thesis models
 . "$(dirname "$0")/device_setup.sh"
-vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err; }
+vk() { ./vk_shader_stats vk/*.spv > $R/vk.tsv 2> $R/vk.err && ./vk_shader_stats vk88/*.spv > $R/vk88.tsv 2>> $R/vk.err; }
 vk || { export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json; vk; }
 cat $R/vk.err; grep -i "regist\|spill\|local\|instr" $R/vk.tsv | head -40; save
 B="--gpu --cpu none --size 1920x1080 --warmup 3 --paths orbit --rays primary"

@@ -43,7 +43,10 @@ rm -rf "$d/spv"; mkdir -p "$d/spv"
 "$root/bench/gl_spirv.sh" "$d/spv"
 cp "$root/bench/device_spirv_ab.sh" "$d/"
 cc -std=c99 -O2 -Wall -o "$d/vk_shader_stats" "$root/bench/vk_shader_stats.c" -lvulkan
-rm -rf "$d/vk"
-"$root/bench/vk_shader_stats.sh" "$d/vk" $(awk '$1 !~ /^#/ && NF == 3 && $2 != "bench" {print $1 "=" $3}' "$root/bench/device_variants.txt") >/dev/null
-rm -f "$d"/vk/*.comp "$d"/vk/*.log "$d"/vk/main.glsl
+# vk/ in the CLI's 8 x 4 work groups, vk88/ in the 8 x 8 ones used before the twelfth session
+rm -rf "$d/vk" "$d/vk88"
+vkset=$(awk '$1 !~ /^#/ && NF == 3 && $2 != "bench" {print $1 "=" $3}' "$root/bench/device_variants.txt")
+"$root/bench/vk_shader_stats.sh" "$d/vk" $vkset >/dev/null
+VK_GROUP="8 8" "$root/bench/vk_shader_stats.sh" "$d/vk88" $vkset >/dev/null
+rm -f "$d"/vk*/*.comp "$d"/vk*/*.log "$d"/vk*/main.glsl
 du -sh "$d"

@@ -3,12 +3,14 @@
 # Vulkan SPIR-V for bench/vk_shader_stats.c, one file per structure and per switch set:
 #   bench/vk_shader_stats.sh OUTDIR [NAME=DEFINE[,DEFINE...]]...
 # writes OUTDIR/ours.spv, svdag32.spv, thesis.spv and OUTDIR/NAME.spv (our blob with those
-# #defines, each NAME or NAME=VALUE). Needs glslangValidator and python3.
+# #defines, each NAME or NAME=VALUE). VK_GROUP="W H" sets the work group (default "8 4", the
+# CLI's). Needs glslangValidator and python3.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:?usage: vk_shader_stats.sh OUTDIR [NAME=DEFINE,...]...}
 shift
 mkdir -p "$out"
+read -r gw gh <<<"${VK_GROUP:-8 4}"
 # The render shader's main, from its C string literal.
 python3 - "$root/tools/cli/cli_render_gpu.c" >"$out/main.glsl" <<'PY'
 import ast, re, sys
@@ -18,9 +20,8 @@ print("".join(ast.literal_eval(s) for s in re.findall(r'"(?:[^"\\]|\\.)*"', body
 PY
 build() { # NAME "DEFINES-TEXT"
   {
+    printf '#version 450\nlayout(local_size_x = %u, local_size_y = %u) in;\n' "$gw" "$gh"
     cat <<'HEAD'
-#version 450
-layout(local_size_x = 8, local_size_y = 4) in;
 layout(std430, set = 0, binding = 0) readonly buffer Scene { uint words[]; } scene;
 layout(std430, set = 0, binding = 1) writeonly buffer Image { uint pixels[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Palette { uint palette[]; };
