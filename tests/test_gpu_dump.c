@@ -7,6 +7,7 @@
 #  define _POSIX_C_SOURCE 200809L
 #endif
 #include "harness.h"
+#include "test_gpu_open.h"
 
 #ifdef DACVOX_NO_GPU
 int main(void) { return tu_skip("test_gpu_dump", "built without tools/gpu (no EGL or OSMesa found)"); }
@@ -44,14 +45,11 @@ static void *dumped(unsigned n, const char *suffix, size_t *size)
 
 int main(void)
 {
-    dacvox_gpu_options go;
     dacvox_gpu *gpu = NULL;
-    dacvox_error err;
-    dacvox_status st;
-    char cache[4096], want[512];
+    char want[512];
+    int rc;
     size_t size = 0;
     void *text;
-    snprintf(cache, sizeof cache, "%s", tu_tmp_path("mesa_shader_cache"));
     snprintf(dump_dir, sizeof dump_dir, "%s", tu_tmp_path("gpu_dump"));
     mkdir(dump_dir, 0777);
     {
@@ -65,13 +63,7 @@ int main(void)
             remove(path);
         }
     }
-    dacvox_gpu_options_defaults(&go);
-    go.shader_cache_dir = cache;
-    st = dacvox_gpu_create(&go, &gpu, &err);
-    if (st == DACVOX_ERROR_UNSUPPORTED) return tu_skip("test_gpu_dump", err.message);
-    CHECK_STATUS(st, DACVOX_OK);
-    if (st != DACVOX_OK) return tu_finish("test_gpu_dump");
-    printf("GPU: %s\n", dacvox_gpu_describe(gpu));
+    if (!tg_open("test_gpu_dump", &gpu, &rc)) return rc;
 
     /* unset: nothing written */
     unsetenv("DACVOX_GPU_DUMP_DIR");

@@ -8,6 +8,7 @@
 #  define _POSIX_C_SOURCE 200809L
 #endif
 #include "harness.h"
+#include "test_gpu_open.h"
 
 #ifdef DACVOX_NO_GPU
 int main(void) { return tu_skip("test_gpu_spirv", "built without tools/gpu (no EGL or OSMesa found)"); }
@@ -92,25 +93,16 @@ static void write_file(const char *path, const void *data, size_t size)
 
 int main(void)
 {
-    dacvox_gpu_options go;
     dacvox_gpu *gpu = NULL;
-    dacvox_error err;
-    dacvox_status st;
-    char cache[4096], comp[4200], spv[4200], cmd[9000], want[1024];
+    char comp[4200], spv[4200], cmd[9000], want[1024];
+    int rc;
     size_t size = 0;
     void *text;
-    snprintf(cache, sizeof cache, "%s", tu_tmp_path("mesa_shader_cache"));
     snprintf(dir, sizeof dir, "%s", tu_tmp_path("gpu_spirv"));
     mkdir(dir, 0777);
     empty_dir();
     CHECK(setenv("DACVOX_GPU_SPIRV_DIR", dir, 1) == 0);
-    dacvox_gpu_options_defaults(&go);
-    go.shader_cache_dir = cache;
-    st = dacvox_gpu_create(&go, &gpu, &err);
-    if (st == DACVOX_ERROR_UNSUPPORTED) return tu_skip("test_gpu_spirv", err.message);
-    CHECK_STATUS(st, DACVOX_OK);
-    if (st != DACVOX_OK) return tu_finish("test_gpu_spirv");
-    printf("GPU: %s\n", dacvox_gpu_describe(gpu));
+    if (!tg_open("test_gpu_spirv", &gpu, &rc)) return rc;
     if (!strstr(dacvox_gpu_describe(gpu), "programs from SPIR-V")) {
         dacvox_gpu_destroy(gpu);
         return tu_skip("test_gpu_spirv", "the context takes no SPIR-V shaders");
