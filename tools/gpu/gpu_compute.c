@@ -104,12 +104,15 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     const char *dump_dir = getenv("DACVOX_GPU_DUMP_DIR"), *spirv_dir = getenv("DACVOX_GPU_SPIRV_DIR");
     uint32_t *spirv = NULL;
     size_t spirv_bytes = 0;
+    dv_gpu_uniform_table uniforms; /* a SPIR-V module's (its uniforms have no names in GL) */
+    int from_spirv = 0;
     if (program) *program = NULL;
     if (dump_dir && !dump_dir[0]) dump_dir = NULL;
     if (log && log_size) log[0] = '\0';
     if (!gpu || !sources || !count || !program || count > 64)
         return dv_gpu_error(err, DACVOX_ERROR_INVALID_ARGUMENT, "bad program arguments");
     gl = &gpu->gl;
+    uniforms.count = 0;
     if (spirv_dir && spirv_dir[0] && gl->SpecializeShader)
         dv_gpu_spirv_find(spirv_dir, sources, count, &spirv, &spirv_bytes);
     shader = gl->CreateShader(GL_COMPUTE_SHADER);
@@ -118,8 +121,11 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
         return dv_gpu_error(err, DACVOX_ERROR_INTERNAL, "glCreateShader failed");
     }
     if (spirv) {
+        dv_gpu_spirv_uniforms(&uniforms, spirv, spirv_bytes);
         gl->ShaderBinary(1, &shader, GL_SHADER_BINARY_FORMAT_SPIR_V, spirv, (GLsizei)spirv_bytes);
         gl->SpecializeShader(shader, "main", 0, NULL, NULL);
+        free(spirv); /* the driver has its copy */
+        from_spirv = 1;
     } else {
         gl->ShaderSource(shader, (GLsizei)count, (const GLchar *const *)sources, NULL);
         gl->CompileShader(shader);
@@ -127,7 +133,6 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     gl->GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
         int i;
-        free(spirv);
         st = build_failure(gpu, shader, 0, "compute shader compile", log, log_size, err);
         gl->DeleteShader(shader);
         /* a module the driver refused also raises GL errors: not the next call's */
@@ -141,24 +146,19 @@ dacvox_status dacvox_gpu_program_create(dacvox_gpu *gpu, const char *const *sour
     gl->DeleteShader(shader); /* stays alive while attached */
     gl->GetProgramiv(prog, GL_LINK_STATUS, &ok);
     if (!ok) {
-        free(spirv);
         st = build_failure(gpu, prog, 1, "program link", log, log_size, err);
         gl->DeleteProgram(prog);
         return st;
     }
     p = (dacvox_gpu_program *)calloc(1, sizeof *p);
     if (!p) {
-        free(spirv);
         gl->DeleteProgram(prog);
         return dv_gpu_error(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
     }
     p->gpu = gpu;
     p->id = prog;
-    if (spirv) {
-        p->spirv = 1;
-        dv_gpu_spirv_uniforms(p, spirv, spirv_bytes);
-        free(spirv);
-    }
+    p->spirv = from_spirv;
+    p->uniforms = uniforms;
     *program = p;
     if (dump_dir) dump_program(gpu, dump_dir, prog, sources, count);
     return dv_gpu_check(gpu, "program", err);
@@ -177,8 +177,8 @@ static dacvox_status location(dacvox_gpu_program *program, const char *name, GLi
     if (program->spirv) {
         unsigned i;
         *loc = -1;
-        for (i = 0; i < program->uniform_count && *loc < 0; i++)
-            if (strcmp(program->uniforms[i].name, name) == 0) *loc = program->uniforms[i].location;
+        for (i = 0; i < program->uniforms.count && *loc < 0; i++)
+            if (strcmp(program->uniforms.entry[i].name, name) == 0) *loc = program->uniforms.entry[i].location;
     } else {
         *loc = program->gpu->gl.GetUniformLocation(program->id, name);
     }

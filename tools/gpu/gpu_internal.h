@@ -70,16 +70,18 @@ struct dacvox_gpu {
  * Up to 32 uniforms with names of up to 31 characters; others are not found by name. */
 #define DV_GPU_SPIRV_UNIFORMS 32
 typedef struct {
-    char name[32];
-    GLint location;
-} dv_gpu_uniform_location;
+    unsigned count;
+    struct {
+        char name[32];
+        GLint location;
+    } entry[DV_GPU_SPIRV_UNIFORMS];
+} dv_gpu_uniform_table;
 
 struct dacvox_gpu_program {
     dacvox_gpu *gpu;
     GLuint id;
     int spirv; /* made from SPIR-V: uniforms by the table below */
-    unsigned uniform_count;
-    dv_gpu_uniform_location uniforms[DV_GPU_SPIRV_UNIFORMS];
+    dv_gpu_uniform_table uniforms;
 };
 
 struct dacvox_gpu_buffer {
@@ -106,7 +108,7 @@ void dv_gpu_write_file(const char *path, const void *const *parts, const size_t 
 /* gpu_spirv.c (DACVOX_GPU_SPIRV_DIR): 1 with DIR/KEY.spv's module in *code (malloc'd, *bytes
  * long) for these sources; 0 when there is none, after writing them to DIR/KEY.comp. */
 int dv_gpu_spirv_find(const char *dir, const char *const *sources, size_t count, uint32_t **code, size_t *bytes);
-/* p's uniform table from the module's Location decorations and names. */
-void dv_gpu_spirv_uniforms(dacvox_gpu_program *p, const uint32_t *code, size_t bytes);
+/* The uniform table of a module, from its Location decorations and names. */
+void dv_gpu_spirv_uniforms(dv_gpu_uniform_table *t, const uint32_t *code, size_t bytes);
 
 #endif

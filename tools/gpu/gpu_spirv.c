@@ -73,12 +73,11 @@ int dv_gpu_spirv_find(const char *dir, const char *const *sources, size_t count,
     return *code != NULL;
 }
 
-void dv_gpu_spirv_uniforms(dacvox_gpu_program *p, const uint32_t *code, size_t bytes)
+void dv_gpu_spirv_uniforms(dv_gpu_uniform_table *t, const uint32_t *code, size_t bytes)
 {
     uint32_t ids[DV_GPU_SPIRV_UNIFORMS];
     size_t n = bytes / 4, at, len, chars;
     unsigned i, count = 0;
-    p->uniform_count = 0;
     /* the ids that have a Location, then their names; a malformed module stops the walk (the
      * driver reports it) */
     for (at = 5; at < n; at += len) {
@@ -87,8 +86,8 @@ void dv_gpu_spirv_uniforms(dacvox_gpu_program *p, const uint32_t *code, size_t b
         if ((code[at] & 0xFFFFu) == SPIRV_OP_DECORATE && len == 4 && code[at + 2] == SPIRV_DECORATION_LOCATION &&
             count < DV_GPU_SPIRV_UNIFORMS) {
             ids[count] = code[at + 1];
-            p->uniforms[count].location = (GLint)code[at + 3];
-            p->uniforms[count++].name[0] = '\0';
+            t->entry[count].location = (GLint)code[at + 3];
+            t->entry[count++].name[0] = '\0';
         }
     }
     for (at = 5; at < n; at += len) {
@@ -97,10 +96,10 @@ void dv_gpu_spirv_uniforms(dacvox_gpu_program *p, const uint32_t *code, size_t b
         if ((code[at] & 0xFFFFu) != SPIRV_OP_NAME || len < 3) continue;
         chars = (len - 2) * 4; /* a NUL-terminated string, padded to whole words */
         for (i = 0; i < count; i++)
-            if (ids[i] == code[at + 1] && chars <= sizeof p->uniforms[i].name) {
-                memcpy(p->uniforms[i].name, &code[at + 2], chars);
-                p->uniforms[i].name[chars - 1] = '\0';
+            if (ids[i] == code[at + 1] && chars <= sizeof t->entry[i].name) {
+                memcpy(t->entry[i].name, &code[at + 2], chars);
+                t->entry[i].name[chars - 1] = '\0';
             }
     }
-    p->uniform_count = count;
+    t->count = count;
 }
