@@ -7,12 +7,12 @@
 #  define _POSIX_C_SOURCE 200809L
 #endif
 #include "harness.h"
-#include "test_gpu_open.h"
 
 #ifdef DACVOX_NO_GPU
 int main(void) { return tu_skip("test_gpu_dump", "built without tools/gpu (no EGL or OSMesa found)"); }
 #else
 #include "dacvox_gpu.h"
+#include "test_gpu_open.h"
 
 #include <stdio.h>
 #include <stdlib.h>
