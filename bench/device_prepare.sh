@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fills .devbench/ (git-ignored) for one call of the device tool (../.library/device): a
-# Release CLI with its libpng/libz, the 13 thesis models from ../shared/corpus/thesis, each also
+# Release CLI with its libpng/libz (and bench/cuda_trace_prep), the 13 thesis models from ../shared/corpus/thesis, each also
 # as a default, a --read-cost 1 and a --read-cost 8 blob, the deep scenes (sphere 1024, terrain
 # 2048) in B/ as default, --read-cost 8 and 64 blobs, vk_shader_stats and the SPIR-V of every
 # switch that bench/device_ab.sh times, and in spv/ the OpenGL SPIR-V of bench/device_spirv_ab.sh's
@@ -13,7 +13,7 @@ d=$root/.devbench
 ex=$(cd "$root" && realpath -m "$(git rev-parse --git-path info/exclude)")
 for p in /.devbench/ /.gl/; do grep -qxF "$p" "$ex" 2>/dev/null || echo "$p" >>"$ex"; done
 cmake -S "$root" -B "$root/build-rel" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDACVOX_BUILD_TESTS=OFF \
-  -DDACVOX_BUILD_BENCH=OFF -DDACVOX_OSMESA_INCLUDE_DIR=OFF -DDACVOX_OSMESA_LIBRARY=OFF \
+  -DDACVOX_BUILD_BENCH=ON -DDACVOX_OSMESA_INCLUDE_DIR=OFF -DDACVOX_OSMESA_LIBRARY=OFF \
   -DDACVOX_BUILD_EXAMPLES=OFF -DDACVOX_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$root/build-rel" >/dev/null
 mkdir -p "$d/lib" "$d/T" "$d/R"
@@ -33,6 +33,29 @@ for rc in d 8 64; do
   "$d/dacvox" convert gen:sphere:1024 "$d/B/sphere1024_$rc.dacvox" "${opt[@]}" >/dev/null
   "$d/dacvox" convert gen:terrain:2048 "$d/B/terrain2048_$rc.dacvox" "${opt[@]}" >/dev/null
 done
+# G/: each thesis model encoded seven ways, for bench/device_gap.sh (which names them)
+rm -rf "$d/G"; mkdir -p "$d/G"
+for m in "$d"/T/*.vox; do
+  b=$(basename "$m" .vox)
+  while read -r tag opts; do
+    "$d/dacvox" convert "$m" "$d/G/${b}_$tag.dacvox" $opts >/dev/null
+  done <<'WAYS'
+c2
+c2p --read-cost 8
+c2x --read-cost 64
+g2 --geometry-only
+g4 --geometry-only --leaf 4
+g4p --geometry-only --leaf 4 --read-cost 8
+g4x --geometry-only --leaf 4 --read-cost 64
+WAYS
+done
+# cuda/: bench/cuda_trace's files (bench/cuda_trace_prep) for a few scenes
+rm -rf "$d/cuda"
+for s in menger castle monu3 teapot; do
+  mkdir -p "$d/cuda/$s" && "$root/build-rel/bench/cuda_trace_prep" "$d/T/$s.vox" "$d/cuda/$s" >/dev/null
+done
+mkdir -p "$d/cuda/sphere1024" && "$root/build-rel/bench/cuda_trace_prep" gen:sphere:1024 "$d/cuda/sphere1024" >/dev/null
+cp "$root/bench/device_gap.sh" "$d/"
 # The OpenGL SPIR-V of every program bench/device_spirv_ab.sh makes: its benches run once here
 # (any GL; tiny frames) to collect their sources, which glslang compiles (bench/gl_spirv.sh).
 rm -rf "$d/spv"; mkdir -p "$d/spv"
