@@ -4,7 +4,7 @@
 # files of bench/cuda_trace for a few scenes). On the card (carry .gl and .devbench):
 #   cd .devbench && bash device_gap.sh
 # Results, saved after each step into $OUT/r.tgz:
-#   gap.csv    every G/ blob against its own SVDAG32, side by side (orbit, primary rays). Per model:
+#   gap_c.csv, gap_g.csv  every G/ blob (colour ones, geometry-only ones) against its own SVDAG32, side by side (orbit, primary rays). Per model:
 #              c2 the default blob, c2p --read-cost 8, c2x --read-cost 64 (colour, 2^3 leaves);
 #              g2 --geometry-only, g4 --geometry-only --leaf 4 (SVDAG32's leaves and no colour),
 #              g4p and g4x the same with --read-cost 8 and 64 (plain pointers, no unique children:
@@ -17,8 +17,11 @@ B="--gpu --cpu none --size 1920x1080 --warmup 3"
 q() { grep -v "Mrays/s$" | grep -iv "^scene\\|gltimer" | tail -4; date +%T; }
 steps=" ${STEPS:-gap cuda paths} "
 if [[ $steps == *" gap "* ]]; then
-  timeout ${LIMIT_GAP:-240} ./dacvox bench G/*.dacvox $B --paths orbit --rays primary --frames 5 \
-    --csv $R/gap.csv 2>&1 | q; save
+  # two runs: bench takes at most 64 scenes
+  for k in c g; do
+    timeout ${LIMIT_GAP:-120} ./dacvox bench G/*_$k?*.dacvox $B --paths orbit --rays primary --frames 5 \
+      --csv $R/gap_$k.csv 2>&1 | q; save
+  done
 fi
 if [[ $steps == *" cuda "* ]] && command -v nvcc >/dev/null; then
   for d in cuda/*/; do
