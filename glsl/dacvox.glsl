@@ -941,24 +941,11 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
     dvt_uint q = slot / 3u;
     dvt_uint word = group * 16u + 1u + q;
     dvt_uint j = slot - 3u * q;
-#ifdef DVT_EXP_NODE_TABLE_AT
-    /* EXPERIMENT: the node's masks and rank bases from a table after the blob (bench) */
-    dvt_uint e = DVT_READ(DVT_EXP_NODE_TABLE_AT + lv.k) + 4u * v;
-    n.mask = DVT_READ(e);
-    n.a = DVT_READ(e + 1u);
-    n.b = DVT_READ(e + 2u);
-#ifdef DVT_NO_UNIQUE
-    n.mask = n.mask & 0xFFu;
-#endif
-    DVT_UNUSED(word);
-    DVT_UNUSED(j);
-#else
     dvt_uint w = DVT_READ(lv.rank + word);
     n.mask = (w >> (8u * j)) & 0xFFu;
     n.a = dvt_rank_base(DVT_BUF_ARG lv.rank, word, w, j);
     n.b = 0u;
-#endif
-#if !defined(DVT_NO_UNIQUE) && !defined(DVT_EXP_NODE_TABLE_AT)
+#ifndef DVT_NO_UNIQUE
     /* the unique-mask directory exists exactly when the level has unique children (validated),
      * so its base says whether it does: one record read fewer per fetch */
     if (lv.urank != 0u) {
@@ -967,7 +954,7 @@ DVT_FN dvt_node dvt_fetch_node(DVT_BUF_PARAM dvt_level lv, dvt_uint v)
         n.b = dvt_rank_base(DVT_BUF_ARG lv.urank, word, uw, j);
     }
 #endif
-#if defined(DVT_PLAIN_NODES) && !(defined(DVT_EXP_NODE_TABLE_AT) && DVT_EXP_NODE_TABLE == 2)
+#ifdef DVT_PLAIN_NODES
     {
         /* where its shared children's pointers start (entry a - b of the level's plain array,
          * b bits each) and its first unique child, while the level's record is at hand: a

@@ -4,8 +4,6 @@
  * marked precise so that no multiply-add is fused), so the two images differ only where the
  * traversals do. */
 #include "cli_render.h"
-#include "rank.h"
-#include "blob_layout.h"
 
 #include "blob_internal.h"
 #include "util.h"
@@ -299,59 +297,6 @@ dacvox_status cli_gpu_upload(cli_gpu *g, const cli_scene *s, cli_structure which
         words = s->words;
         n = s->num_words;
         dacvox_tracer_blob(&tr, &s->traversal);
-    }
-    if (which == CLI_VARIANT && strstr(g->variant, "DVT_EXP_NODE_TABLE") && spec[0]) {
-        /* EXPERIMENT: the blob, then per inner level the word where its node table starts, then
-         * per node 4 words [mask | umask << 8, rank base, unique rank base, 0] (docs: none) */
-        const uint32_t *b = s->words;
-        uint32_t inner = b[DV_BLOB_HDR_INNER_LEVELS], k, v, t0 = (uint32_t)((n + 3u) & ~(size_t)3u);
-        size_t total = t0 + ((inner + 3u) & ~3u), at;
-        uint32_t *x;
-        for (k = 0; k < inner; k++) total += 4u * (size_t)b[DV_BLOB_HEADER_WORDS + 11u * k + DV_BLOB_DIR_NODES];
-        x = (uint32_t *)calloc(total, 4);
-        if (!x) return gpu_fail(err, DACVOX_ERROR_OUT_OF_MEMORY, "out of memory");
-        memcpy(x, words, n * 4);
-        at = t0 + ((inner + 3u) & ~3u);
-        for (k = 0; k < inner; k++) {
-            const uint32_t *rec = b + DV_BLOB_HEADER_WORDS + 11u * k;
-            dv_rank_desc cd, ud;
-            cd.base = rec[DV_BLOB_DIR_RANK_BASE];
-            cd.count = rec[DV_BLOB_DIR_NODES];
-            cd.ones = rec[DV_BLOB_DIR_POINTERS];
-            ud.base = rec[DV_BLOB_DIR_UNIQUE_RANK_BASE];
-            ud.count = rec[DV_BLOB_DIR_NODES];
-            ud.ones = rec[DV_BLOB_DIR_UNIQUE];
-            x[t0 + k] = (uint32_t)at;
-            for (v = 0; v < cd.count; v++, at += 4) {
-                uint32_t m, a, um = 0, ub = 0;
-                dv_rank_mask_and_base(b, cd, v, &m, &a);
-                if (ud.base != 0) dv_rank_mask_and_base(b, ud, v, &um, &ub);
-                x[at] = m | um << 8;
-                x[at + 1] = a;
-                x[at + 2] = ub;
-                if (strstr(g->variant, "DVT_EXP_NODE_TABLE 2") && strstr(spec, "DACVOX_DAC_LEVELS 1\n")) {
-                    /* also resolved as a plain level's fetch resolves it (DVT_PLAIN_NODES) */
-                    uint32_t w0 = rec[DV_BLOB_DIR_DAC_WIDTHS_LO] & 0xFFu, first = a - ub;
-                    x[at] |= (((first & 31u) * w0) & 31u) << 16 | w0 << 24;
-                    x[at + 1] = rec[DV_BLOB_DIR_DAC_BASE] + (first >> 5) * w0 + (((first & 31u) * w0) >> 5);
-                    x[at + 2] = rec[DV_BLOB_DIR_SHARED] + ub;
-                }
-            }
-        }
-        snprintf(spec + strlen(spec), sizeof spec - strlen(spec), "#define DVT_EXP_NODE_TABLE_AT %uu\n", (unsigned)t0);
-        st = program_for(g, which, spec, err);
-        if (st == DACVOX_OK) {
-            dacvox_gpu_buffer_destroy(g->scene[which]);
-            dacvox_gpu_buffer_destroy(g->palette[which]);
-            g->scene[which] = g->palette[which] = NULL;
-            g->which = which;
-            st = dacvox_gpu_buffer_create(g->gpu, x, total * 4, &g->scene[which], err);
-        }
-        free(x);
-        if (st != DACVOX_OK) return st;
-        for (i = 0; i < 256; i++)
-            pal[i] = (uint32_t)tr.palette[i].r | (uint32_t)tr.palette[i].g << 8 | (uint32_t)tr.palette[i].b << 16;
-        return dacvox_gpu_buffer_create(g->gpu, pal, sizeof pal, &g->palette[which], err);
     }
     for (i = 0; i < 256; i++)
         pal[i] = (uint32_t)tr.palette[i].r | (uint32_t)tr.palette[i].g << 8 | (uint32_t)tr.palette[i].b << 16;
