@@ -2,7 +2,7 @@
 # One call of the device tool: where our blob's gap to SVDAG32 lies, and the paths confirmed.
 # bench/device_prepare.sh fills .devbench (G/: each thesis model encoded seven ways; cuda/: the
 # files of bench/cuda_trace for a few scenes). On the card (carry .gl and .devbench):
-#   cd .devbench && bash device_gap.sh
+#   cd .devbench && bash device_gap.sh; bash gap_summary.sh /tmp/res/gap_*.csv
 # Results, saved after each step into $OUT/r.tgz:
 #   gap_c.csv, gap_g.csv  every G/ blob (colour ones, geometry-only ones) against its own SVDAG32, side by side (orbit, primary rays). Per model:
 #              c2 the default blob, c2p --read-cost 8, c2x --read-cost 64 (colour, 2^3 leaves);

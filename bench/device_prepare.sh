@@ -55,7 +55,7 @@ for s in menger castle monu3 teapot; do
   mkdir -p "$d/cuda/$s" && "$root/build-rel/bench/cuda_trace_prep" "$d/T/$s.vox" "$d/cuda/$s" >/dev/null
 done
 mkdir -p "$d/cuda/sphere1024" && "$root/build-rel/bench/cuda_trace_prep" gen:sphere:1024 "$d/cuda/sphere1024" >/dev/null
-cp "$root/bench/device_gap.sh" "$d/"
+cp "$root/bench/device_gap.sh" "$root/bench/gap_summary.sh" "$d/"
 # The OpenGL SPIR-V of every program bench/device_spirv_ab.sh makes: its benches run once here
 # (any GL; tiny frames) to collect their sources, which glslang compiles (bench/gl_spirv.sh).
 rm -rf "$d/spv"; mkdir -p "$d/spv"
