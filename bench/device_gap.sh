@@ -4,7 +4,8 @@
 # files of bench/cuda_trace for a few scenes). On the card (carry .gl and .devbench):
 #   cd .devbench && bash device_gap.sh; bash gap_summary.sh /tmp/res/gap_*.csv
 # Results, saved after each step into $OUT/r.tgz:
-#   gap_c.csv, gap_g.csv  every G/ blob (colour ones, geometry-only ones) against its own SVDAG32, side by side (orbit, primary rays). Per model:
+#   gap_c.csv  the colour G/ blobs, each against its own SVDAG32 side by side (orbit, primary
+#              rays), gap_g.csv the geometry-only ones. Per model:
 #              c2 the default blob, c2p --read-cost 8, c2x --read-cost 64 (colour, 2^3 leaves);
 #              g2 --geometry-only, g4 --geometry-only --leaf 4 (SVDAG32's leaves and no colour),
 #              g4p and g4x the same with --read-cost 8 and 64 (plain pointers, no unique children:
@@ -18,10 +19,10 @@ q() { grep -v "Mrays/s$" | grep -iv "^scene\\|gltimer" | tail -4; date +%T; }
 steps=" ${STEPS:-gap cuda paths} "
 if [[ $steps == *" gap "* ]]; then
   # two runs: bench takes at most 64 scenes
-  for k in c g; do
-    timeout ${LIMIT_GAP:-120} ./dacvox bench G/*_$k?*.dacvox $B --paths orbit --rays primary --frames 5 \
-      --csv $R/gap_$k.csv 2>&1 | q; save
-  done
+  timeout ${LIMIT_GAP:-120} ./dacvox bench G/*_c2.dacvox G/*_c2p.dacvox G/*_c2x.dacvox $B --paths orbit \
+    --rays primary --frames 5 --csv $R/gap_c.csv 2>&1 | q; save
+  timeout ${LIMIT_GAP:-120} ./dacvox bench G/*_g2.dacvox G/*_g4.dacvox G/*_g4p.dacvox G/*_g4x.dacvox $B \
+    --paths orbit --rays primary --frames 5 --csv $R/gap_g.csv 2>&1 | q; save
 fi
 if [[ $steps == *" cuda "* ]] && command -v nvcc >/dev/null; then
   for d in cuda/*/; do

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Fills .devbench/ (git-ignored) for one call of the device tool (../.library/device): a
-# Release CLI with its libpng/libz (and bench/cuda_trace_prep), the 13 thesis models from ../shared/corpus/thesis, each also
-# as a default, a --read-cost 1 and a --read-cost 8 blob, the deep scenes (sphere 1024, terrain
-# 2048) in B/ as default, --read-cost 8 and 64 blobs, vk_shader_stats and the SPIR-V of every
-# switch that bench/device_ab.sh times, and in spv/ the OpenGL SPIR-V of bench/device_spirv_ab.sh's
-# programs. Then, on the card (carry .gl and .devbench):
-#   cd .devbench && bash device_ab.sh        (or: bash device_spirv_ab.sh)
+# Release CLI with its libpng/libz (and bench/cuda_trace_prep), the 13 thesis models from
+# ../shared/corpus/thesis, each also as a default, a --read-cost 1 and a --read-cost 8 blob
+# (R/) and encoded seven ways for bench/device_gap.sh (G/), bench/cuda_trace's files for five
+# scenes (cuda/), the deep scenes (sphere 1024, terrain 2048) in B/ as default, --read-cost 8
+# and 64 blobs, vk_shader_stats and the SPIR-V of every switch that bench/device_ab.sh times,
+# and in spv/ the OpenGL SPIR-V of bench/device_spirv_ab.sh's programs. Then, on the card
+# (carry .gl and .devbench):
+#   cd .devbench && bash device_ab.sh        (or: bash device_gap.sh, bash device_spirv_ab.sh)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 d=$root/.devbench
@@ -54,7 +56,8 @@ rm -rf "$d/cuda"
 for s in menger castle monu3 teapot; do
   mkdir -p "$d/cuda/$s" && "$root/build-rel/bench/cuda_trace_prep" "$d/T/$s.vox" "$d/cuda/$s" >/dev/null
 done
-mkdir -p "$d/cuda/sphere1024" && "$root/build-rel/bench/cuda_trace_prep" gen:sphere:1024 "$d/cuda/sphere1024" >/dev/null
+mkdir -p "$d/cuda/sphere1024" &&
+  "$root/build-rel/bench/cuda_trace_prep" gen:sphere:1024 "$d/cuda/sphere1024" >/dev/null
 cp "$root/bench/device_gap.sh" "$root/bench/gap_summary.sh" "$d/"
 # The OpenGL SPIR-V of every program bench/device_spirv_ab.sh makes: its benches run once here
 # (any GL; tiny frames) to collect their sources, which glslang compiles (bench/gl_spirv.sh).

@@ -15,5 +15,6 @@ awk -F, 'FNR == 1 { next }
   END {
     printf "%-5s %6s %10s %8s %8s %10s\n", "way", "models", "ours/sv", "lowest", "highest", "ours G/s"
     for (w in cnt)
-      printf "%-5s %6d %10.3f %8.3f %8.3f %10.3f\n", w, cnt[w], exp(lr[w] / cnt[w]), lo[w], hi[w], exp(lg[w] / cnt[w])
+      printf "%-5s %6d %10.3f %8.3f %8.3f %10.3f\n", w, cnt[w], exp(lr[w] / cnt[w]), lo[w], hi[w],
+             exp(lg[w] / cnt[w])
   }' "$@" | { read -r h; echo "$h"; sort; }
