@@ -17,5 +17,12 @@ if(TARGET dacvox_cli)
     add_test(NAME test_cuda_trace_prep
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cuda_trace_prep.sh $<TARGET_FILE:cuda_trace_prep>
               $<TARGET_FILE:dacvox_tool> ${CMAKE_CURRENT_BINARY_DIR}/cuda-trace-prep)
+    # bench/gap_summary.sh (device_gap.sh's tables) on a real bench CSV, checked by Python
+    find_program(DACVOX_PYTHON3 python3)
+    if(DACVOX_PYTHON3)
+      add_test(NAME test_gap_summary
+        COMMAND bash ${PROJECT_SOURCE_DIR}/tests/gap_summary.sh $<TARGET_FILE:dacvox_tool>
+                ${CMAKE_CURRENT_BINARY_DIR}/gap-summary)
+    endif()
   endif()
 endif()
