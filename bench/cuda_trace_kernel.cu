@@ -38,7 +38,7 @@ struct ct_frame {
 };
 
 /* Pixel (x, y)'s answer: 0 for a miss, 256 + the colour for a hit. */
-extern "C" __global__ void __launch_bounds__(64) CT_CAT(ct_trace_, CT_NAME)(const uint32_t *__restrict__ words,
+extern "C" __global__ void __launch_bounds__(32) CT_CAT(ct_trace_, CT_NAME)(const uint32_t *__restrict__ words,
                                                                           const uint32_t *__restrict__ level,
                                                                           ct_frame f, uint32_t width, uint32_t height,
                                                                           uint32_t *__restrict__ out)
